@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.16)
+project(shipfit VERSION 0.1.0 LANGUAGES CXX)
+
+# Jets are about 100x slower unoptimised: default to Release when no build type is given.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(ShipfitFunctions)
+
+option(BUILD_TESTING "Build the unit tests" ON)
+option(SHIPFIT_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/shipfit/version.h @ONLY)
+
+add_subdirectory(src)
+add_subdirectory(tools)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(SHIPFIT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# ---- install and exported package ------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/shipfit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/shipfit/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shipfit)
+install(EXPORT shipfitTargets NAMESPACE shipfit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shipfit)
+configure_package_config_file(cmake/shipfitConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/shipfitConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shipfit)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/shipfitConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/shipfitConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/shipfitConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/shipfit)

@@ -1,0 +1,206 @@
+// The Abkowitz 3-DOF manoeuvring model of docs/model.md, built from a coefficient set.
+//
+// A model is data: a list of terms (coefficient index + monomial powers) per equation, the
+// particulars, and the parameter vector p (one entry per coefficient of the set, in set order,
+// converted to shipfit's rudder convention: delta > 0 = starboard). The derivative functions are
+// const and templated on the scalar, so one model serves many threads and runs with double and
+// with ceres::Jet (identification differentiates through it).
+//
+//   AbkowitzModel model = AbkowitzModel::Build(ship, ship.FindSet(""), ModelOptions());
+//   ModelState<double> x = model.ApproachState(7.7175);
+//   ModelState<double> xdot;
+//   model.Derivative(model.parameters().data(), x, DegToRad(35.0), 7.7175, &xdot, nullptr);
+//
+// Common mistakes: passing the stored (published) values as p for a port-positive set (use
+// parameters(), or StoredToInternal()); passing degrees.
+#ifndef SHIPFIT_MODELS_ABKOWITZ_MODEL_H_
+#define SHIPFIT_MODELS_ABKOWITZ_MODEL_H_
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "shipfit/coefficients/database.h"
+
+namespace shipfit {
+
+// Simulation state: u, v [m/s] (body, midship), r [rad/s], x0, y0 [m] (north, east), psi [rad],
+// delta [rad] (actual rudder angle, starboard positive).
+template <typename T>
+using ModelState = Eigen::Matrix<T, 7, 1>;
+enum StateIndex { kU = 0, kV = 1, kR = 2, kX0 = 3, kY0 = 4, kPsi = 5, kDelta = 6 };
+
+struct ModelOptions {
+  bool drift_correction = false;         // evaluate delta terms at delta_e = delta - beta_R (model.md §3.1)
+  std::optional<double> x_rudder;        // [m]; default: particular x_rudder, else -L/2
+  std::optional<double> gamma_rudder;    // [-]; default: particular gamma_rudder, else 1
+};
+
+// Quantities evaluated alongside the derivative, for output and plots.
+template <typename T>
+struct ModelOutputs {
+  T speed;            // U = sqrt(u^2 + v^2) [m/s]
+  T drift;            // beta = atan2(-v, u) at midship [rad]
+  T drift_rudder;     // beta_R = atan2(-gamma_R (v + x_R r), u) [rad]
+  T effective_rudder; // delta_e (= delta when the correction is off) [rad]
+};
+
+class AbkowitzModel {
+ public:
+  struct TermEntry {
+    int parameter;  // index into p
+    int equation;   // 0: X, 1: Y, 2: N
+    int pu, pv, pr, pd;
+  };
+
+  // @throws InputError naming the ship, set and particular when something required is missing
+  // (mass, inertia, centre of gravity, rudder limits) or inconsistent.
+  static AbkowitzModel Build(const Ship& ship, const CoefficientSet& set, const ModelOptions& options);
+
+  // p in shipfit's convention, one per coefficient of the set, in set order.
+  const std::vector<double>& parameters() const { return parameters_; }
+  int NumParameters() const { return static_cast<int>(parameters_.size()); }
+  const std::vector<std::string>& names() const { return names_; }
+  int IndexOf(const std::string& name) const;  // -1 when absent
+  // +1, or -1 for a term odd in delta of a port-positive set: internal = sign * stored.
+  double ConventionSign(int index) const { return signs_[static_cast<std::size_t>(index)]; }
+
+  double length() const { return length_; }
+  double design_speed() const { return design_speed_; }
+  double mass_prime() const { return m_; }
+  double xg_prime() const { return xg_; }
+  double iz_prime() const { return iz_; }
+  bool explicit_rigid_body() const { return explicit_rigid_body_; }
+  double rudder_max() const { return rudder_max_; }          // [rad]
+  double rudder_rate_max() const { return rudder_rate_; }    // [rad/s]
+  double rudder_time_constant() const { return rudder_tc_; } // [s] (> 0)
+  const ModelOptions& options() const { return options_; }
+  const std::string& description() const { return description_; }
+
+  ModelState<double> ApproachState(double approach_speed) const;
+
+  // Hydrodynamic accelerations du/dt, dv/dt [m/s^2], dr/dt [rad/s^2] at body velocities (u, v, r)
+  // and actual rudder angle delta, for approach speed U0 (the origin of u' = (u - U0)/U).
+  template <typename T>
+  void Accelerations(const T* p, const T& u, const T& v, const T& r, const T& delta, double approach_speed,
+                     T accel[3], ModelOutputs<T>* outputs) const;
+
+  // Full simulation right-hand side with the rudder actuator driven by the commanded angle
+  // delta_c [rad] (clipped to +-delta_max, first-order servo with rate limit).
+  template <typename T>
+  void Derivative(const T* p, const ModelState<T>& x, double delta_command, double approach_speed,
+                  ModelState<T>* x_dot, ModelOutputs<T>* outputs) const;
+
+  // Rudder servo rate [rad/s] for actual angle delta and command delta_c.
+  template <typename T>
+  T RudderRate(const T& delta, double delta_command) const;
+
+ private:
+  std::vector<double> parameters_;
+  std::vector<double> signs_;
+  std::vector<std::string> names_;
+  std::vector<TermEntry> terms_;
+  int max_power_ = 1;
+  int idx_xudot_ = -1, idx_yvdot_ = -1, idx_yrdot_ = -1, idx_nvdot_ = -1, idx_nrdot_ = -1;
+  double length_ = 0, design_speed_ = 0, m_ = 0, iz_ = 0, xg_ = 0;
+  double rudder_max_ = 0, rudder_rate_ = 0, rudder_tc_ = 1;
+  double x_rudder_ = 0, gamma_rudder_ = 1;
+  bool instantaneous_ = true, explicit_rigid_body_ = false;
+  ModelOptions options_;
+  std::string description_;
+};
+
+// ---- template implementation ------------------------------------------------------------------
+
+template <typename T>
+void AbkowitzModel::Accelerations(const T* p, const T& u, const T& v, const T& r, const T& delta,
+                                  double approach_speed, T accel[3], ModelOutputs<T>* outputs) const {
+  using std::atan2;
+  using std::sqrt;
+  const double L = length_;
+  const T speed = sqrt(u * u + v * v);
+  const T U = instantaneous_ ? speed : T(approach_speed);
+  const T inv_U = T(1.0) / U;
+  const T up = (u - approach_speed) * inv_U;
+  const T vp = v * inv_U;
+  const T rp = r * L * inv_U;
+  const T beta_r = atan2(-gamma_rudder_ * (v + x_rudder_ * r), u);
+  const T delta_e = options_.drift_correction ? delta - beta_r : delta;
+  if (outputs != nullptr) {
+    outputs->speed = speed;
+    outputs->drift = atan2(-v, u);
+    outputs->drift_rudder = beta_r;
+    outputs->effective_rudder = delta_e;
+  }
+  constexpr int kMaxPower = 8;
+  std::array<T, kMaxPower + 1> pu, pv, pr, pd;
+  pu[0] = pv[0] = pr[0] = pd[0] = T(1.0);
+  for (int k = 1; k <= max_power_; ++k) {
+    pu[k] = pu[k - 1] * up;
+    pv[k] = pv[k - 1] * vp;
+    pr[k] = pr[k - 1] * rp;
+    pd[k] = pd[k - 1] * delta_e;
+  }
+  T f[3] = {T(0.0), T(0.0), T(0.0)};
+  for (const TermEntry& t : terms_) {
+    f[t.equation] += p[t.parameter] * (pu[t.pu] * pv[t.pv] * pr[t.pr] * pd[t.pd]);
+  }
+  if (explicit_rigid_body_) {
+    const T ut = u * inv_U;  // total surge speed in prime form
+    f[0] += m_ * (vp * rp + xg_ * rp * rp);
+    f[1] -= m_ * ut * rp;
+    f[2] -= m_ * xg_ * ut * rp;
+  }
+  const T zero(0.0);
+  const T xudot = idx_xudot_ >= 0 ? p[idx_xudot_] : zero;
+  const T yvdot = idx_yvdot_ >= 0 ? p[idx_yvdot_] : zero;
+  const T yrdot = idx_yrdot_ >= 0 ? p[idx_yrdot_] : zero;
+  const T nvdot = idx_nvdot_ >= 0 ? p[idx_nvdot_] : zero;
+  const T nrdot = idx_nrdot_ >= 0 ? p[idx_nrdot_] : zero;
+  const T m11 = m_ - xudot;
+  const T m22 = m_ - yvdot;
+  const T m23 = m_ * xg_ - yrdot;
+  const T m32 = m_ * xg_ - nvdot;
+  const T m33 = iz_ - nrdot;
+  const T det = m22 * m33 - m23 * m32;
+  const T scale = U * U / L;  // u'dot * U^2/L = du/dt
+  accel[0] = f[0] / m11 * scale;
+  accel[1] = (m33 * f[1] - m23 * f[2]) / det * scale;
+  accel[2] = (m22 * f[2] - m32 * f[1]) / det * (scale / L);
+}
+
+template <typename T>
+T AbkowitzModel::RudderRate(const T& delta, double delta_command) const {
+  const double dc = std::clamp(delta_command, -rudder_max_, rudder_max_);
+  T rate = (T(dc) - delta) / rudder_tc_;
+  if (rate > T(rudder_rate_)) rate = T(rudder_rate_);
+  if (rate < T(-rudder_rate_)) rate = T(-rudder_rate_);
+  return rate;
+}
+
+template <typename T>
+void AbkowitzModel::Derivative(const T* p, const ModelState<T>& x, double delta_command, double approach_speed,
+                               ModelState<T>* x_dot, ModelOutputs<T>* outputs) const {
+  using std::cos;
+  using std::sin;
+  T accel[3];
+  Accelerations(p, x[kU], x[kV], x[kR], x[kDelta], approach_speed, accel, outputs);
+  const T c = cos(x[kPsi]);
+  const T s = sin(x[kPsi]);
+  (*x_dot)[kU] = accel[0];
+  (*x_dot)[kV] = accel[1];
+  (*x_dot)[kR] = accel[2];
+  (*x_dot)[kX0] = x[kU] * c - x[kV] * s;
+  (*x_dot)[kY0] = x[kU] * s + x[kV] * c;
+  (*x_dot)[kPsi] = x[kR];
+  (*x_dot)[kDelta] = RudderRate(x[kDelta], delta_command);
+}
+
+}  // namespace shipfit
+
+#endif  // SHIPFIT_MODELS_ABKOWITZ_MODEL_H_

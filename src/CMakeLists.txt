@@ -1,0 +1,10 @@
+# One library per module (src/<module>/CMakeLists.txt); dependencies point one way:
+#   core <- coefficients <- models <- manoeuvres <- identification
+#   core <- integrators  <- manoeuvres
+#   core <- trials <- characteristics;  core <- verification
+foreach(module core coefficients trials integrators models characteristics verification manoeuvres
+               identification analysis)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+shipfit_add_library(integrators SOURCES tableau.cc DEPS shipfit::core)

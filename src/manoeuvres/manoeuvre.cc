@@ -1,0 +1,118 @@
+#include "shipfit/manoeuvres/manoeuvre.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "shipfit/core/error.h"
+#include "shipfit/core/text.h"
+#include "shipfit/trials/trajectory.h"
+
+namespace shipfit {
+
+namespace {
+
+[[noreturn]] void Bad(const std::string& text, const std::string& why) {
+  throw InputError("manoeuvre '" + text + "': " + why +
+                   " (expected turn:ANGLE, zigzag:ANGLE/CHECK, pullout:ANGLE, spiral[:MAX/HOLD_S] or "
+                   "rudder:FILE.csv)");
+}
+
+double Number(const std::string& text, const std::string& field, const char* what) {
+  double v = 0.0;
+  if (!ParseDouble(field, &v)) Bad(text, std::string(what) + " '" + field + "' is not a number");
+  return v;
+}
+
+}  // namespace
+
+ManoeuvreSpec ManoeuvreSpec::Parse(const std::string& text) {
+  ManoeuvreSpec spec;
+  spec.text = text;
+  const auto colon = text.find(':');
+  const std::string kind = Trim(text.substr(0, colon));
+  const std::string arg = colon == std::string::npos ? "" : Trim(text.substr(colon + 1));
+  if (!EnumFromString(kManoeuvreTypeTable, kind, &spec.type)) Bad(text, "unknown manoeuvre '" + kind + "'");
+  switch (spec.type) {
+    case ManoeuvreType::kTurn:
+    case ManoeuvreType::kPullout: {
+      if (arg.empty()) Bad(text, "the rudder angle is missing");
+      const double angle = Number(text, arg, "rudder angle");
+      if (angle == 0.0 || std::abs(angle) > 90.0) Bad(text, "the rudder angle must be non-zero and at most 90 deg");
+      spec.rudder_deg = std::abs(angle);
+      spec.side = angle > 0 ? 1 : -1;
+      break;
+    }
+    case ManoeuvreType::kZigzag: {
+      const auto parts = Split(arg, '/');
+      if (parts.size() != 2) Bad(text, "a zigzag is given as ANGLE/CHECK, e.g. zigzag:10/10");
+      const double angle = Number(text, parts[0], "rudder angle");
+      const double check = Number(text, parts[1], "check heading");
+      if (angle == 0.0 || std::abs(angle) > 90.0) Bad(text, "the rudder angle must be non-zero and at most 90 deg");
+      if (!(check > 0.0) || check >= 180.0) Bad(text, "the check heading must lie in (0, 180) deg");
+      spec.rudder_deg = std::abs(angle);
+      spec.check_deg = check;
+      spec.side = angle > 0 ? 1 : -1;
+      break;
+    }
+    case ManoeuvreType::kSpiral: {
+      if (!arg.empty()) {
+        const auto parts = Split(arg, '/');
+        if (parts.size() != 2) Bad(text, "a spiral is given as spiral or spiral:MAX/HOLD_S");
+        spec.spiral_max_deg = Number(text, parts[0], "largest rudder angle");
+        spec.spiral_hold_s = Number(text, parts[1], "hold time");
+        if (!(spec.spiral_max_deg > 0.0) || spec.spiral_max_deg > 90.0) Bad(text, "MAX must lie in (0, 90] deg");
+        if (!(spec.spiral_hold_s > 0.0)) Bad(text, "the hold time must be positive");
+      }
+      // Dieudonne: starboard to port and back, finer steps near midship.
+      const double fractions[] = {1.0, 0.8, 0.6, 0.4, 0.2, 0.12, 0.04, 0.0, -0.04, -0.12, -0.2, -0.4, -0.6, -0.8, -1.0};
+      for (double f : fractions) spec.spiral_steps_deg.push_back(f * spec.spiral_max_deg);
+      for (int i = 13; i >= 0; --i) spec.spiral_steps_deg.push_back(fractions[i] * spec.spiral_max_deg);
+      spec.rudder_deg = spec.spiral_max_deg;
+      break;
+    }
+    case ManoeuvreType::kRudderTable: {
+      if (arg.empty()) Bad(text, "the rudder table file is missing");
+      spec.table_file = arg;
+      const Trajectory table = ReadTrajectoryCsv(arg);
+      if (!table.Has(Channel::kDelta)) throw InputError(arg + ": a rudder table needs the columns t_s,delta_deg");
+      spec.table_t = table.t;
+      for (double d : table[Channel::kDelta]) spec.table_delta_deg.push_back(d * 180.0 / 3.14159265358979323846);
+      if (spec.table_t.front() < 0.0) throw InputError(arg + ": the rudder table must start at t >= 0");
+      const double first = spec.table_delta_deg.front();
+      spec.side = first > 0 ? 1 : (first < 0 ? -1 : 1);
+      for (double d : spec.table_delta_deg) {
+        if (d != 0.0) {
+          spec.side = d > 0 ? 1 : -1;
+          break;
+        }
+      }
+      break;
+    }
+  }
+  return spec;
+}
+
+std::string ManoeuvreSpec::Describe() const {
+  char buf[160];
+  const char* side_name = side > 0 ? "starboard" : "port";
+  switch (type) {
+    case ManoeuvreType::kTurn:
+      std::snprintf(buf, sizeof(buf), "turning circle, %g deg rudder to %s", rudder_deg, side_name);
+      break;
+    case ManoeuvreType::kZigzag:
+      std::snprintf(buf, sizeof(buf), "%g/%g zigzag, first execute to %s", rudder_deg, check_deg, side_name);
+      break;
+    case ManoeuvreType::kPullout:
+      std::snprintf(buf, sizeof(buf), "pull-out from a %g deg turn to %s", rudder_deg, side_name);
+      break;
+    case ManoeuvreType::kSpiral:
+      std::snprintf(buf, sizeof(buf), "direct spiral, +-%g deg, %g s per step", spiral_max_deg, spiral_hold_s);
+      break;
+    case ManoeuvreType::kRudderTable:
+      std::snprintf(buf, sizeof(buf), "rudder table %s", table_file.c_str());
+      break;
+  }
+  return buf;
+}
+
+}  // namespace shipfit

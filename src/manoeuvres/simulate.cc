@@ -1,0 +1,352 @@
+#include "shipfit/manoeuvres/simulate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "shipfit/core/angles.h"
+#include "shipfit/core/error.h"
+#include "shipfit/core/text.h"
+
+namespace shipfit {
+
+bool SimulationConfig::IsValid(std::string* why) const {
+  if (!integrator.IsValid(why)) return false;
+  if (approach_speed < 0 || !std::isfinite(approach_speed)) {
+    *why = "the approach speed must be positive";
+    return false;
+  }
+  if (duration < 0 || !std::isfinite(duration)) {
+    *why = "the duration must be positive";
+    return false;
+  }
+  if (!(sample > 0) || !std::isfinite(sample)) {
+    *why = "the sample interval must be positive";
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+using Vec7 = ModelState<double>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The rudder programme of a manoeuvre: the commanded angle now, its scheduled breakpoints, and
+// the heading-triggered logic (zigzag switches, completion events).
+class RudderProgramme {
+ public:
+  RudderProgramme(const ManoeuvreSpec& spec, bool run_to_completion)
+      : spec_(spec), complete_on_event_(run_to_completion) {
+    side_ = spec.side;
+    switch (spec.type) {
+      case ManoeuvreType::kTurn:
+      case ManoeuvreType::kPullout:
+      case ManoeuvreType::kZigzag:
+        command_ = side_ * DegToRad(spec.rudder_deg);
+        break;
+      case ManoeuvreType::kSpiral:
+        command_ = DegToRad(spec.spiral_steps_deg.front());
+        break;
+      case ManoeuvreType::kRudderTable:
+        command_ = DegToRad(InterpolateLinear(spec.table_t, spec.table_delta_deg, 0.0));
+        break;
+    }
+  }
+
+  // Commanded angle at time t [rad].
+  double Command(double t) const {
+    if (spec_.type == ManoeuvreType::kRudderTable) {
+      return DegToRad(InterpolateLinear(spec_.table_t, spec_.table_delta_deg, t));
+    }
+    return command_;
+  }
+
+  // The next scheduled change of the command after t (table breakpoints, spiral steps).
+  double NextBreakpoint(double t) const {
+    if (spec_.type == ManoeuvreType::kRudderTable) {
+      const auto it = std::upper_bound(spec_.table_t.begin(), spec_.table_t.end(), t + 1e-12);
+      return it == spec_.table_t.end() ? kInf : *it;
+    }
+    if (spec_.type == ManoeuvreType::kSpiral) {
+      const double k = std::floor(t / spec_.spiral_hold_s + 1e-9) + 1.0;
+      return k < static_cast<double>(spec_.spiral_steps_deg.size()) ? k * spec_.spiral_hold_s : kInf;
+    }
+    return kInf;
+  }
+
+  // Called exactly at a breakpoint.
+  void OnBreakpoint(double t, std::vector<double>* executes) {
+    if (spec_.type == ManoeuvreType::kSpiral) {
+      const std::size_t k = static_cast<std::size_t>(std::llround(t / spec_.spiral_hold_s));
+      if (k < spec_.spiral_steps_deg.size()) command_ = DegToRad(spec_.spiral_steps_deg[k]);
+      executes->push_back(t);
+    }
+  }
+
+  // The natural end of the manoeuvre when it has a fixed one (spiral, table).
+  double ScheduledEnd() const {
+    if (spec_.type == ManoeuvreType::kSpiral) {
+      return spec_.spiral_hold_s * static_cast<double>(spec_.spiral_steps_deg.size());
+    }
+    if (spec_.type == ManoeuvreType::kRudderTable) return spec_.table_t.back();
+    return kInf;
+  }
+
+  bool HasEvent() const { return event_ != kNone; }
+
+  // Event function: the event happens when it crosses zero from below.
+  double EventFunction(const Vec7& x) const {
+    const double dpsi = x[kPsi];  // psi0 = 0 at the execute
+    switch (event_) {
+      case kTurnComplete: return side_ * dpsi - DegToRad(540.0);
+      case kPulloutRelease: return side_ * dpsi - DegToRad(360.0);
+      case kZigzagSwitch: return check_side_ * dpsi - DegToRad(spec_.check_deg);
+      case kZigzagPeak: return check_side_ * x[kR];
+      case kNone: break;
+    }
+    return -1.0;
+  }
+
+  // Returns true when the manoeuvre is complete at t. May extend *t_end.
+  bool OnEvent(double t, std::vector<double>* executes, double* t_end) {
+    switch (event_) {
+      case kTurnComplete:
+        event_ = kNone;
+        return true;
+      case kPulloutRelease:
+        command_ = 0.0;
+        executes->push_back(t);
+        event_ = kNone;
+        if (complete_on_event_) *t_end = t + kPulloutRecord;
+        return false;
+      case kZigzagSwitch:
+        command_ = -check_side_ * DegToRad(spec_.rudder_deg);
+        check_side_ = -check_side_;
+        executes->push_back(t);
+        if (complete_on_event_ && executes->size() == 4) event_ = kZigzagPeak;
+        return false;
+      case kZigzagPeak:
+        // The peak after the 4th execute: its overshoot is the last one reported.
+        event_ = kNone;
+        *t_end = t + kZigzagMargin;
+        return false;
+      case kNone: break;
+    }
+    return false;
+  }
+
+  void Start() {
+    check_side_ = side_;
+    switch (spec_.type) {
+      case ManoeuvreType::kTurn: event_ = complete_on_event_ ? kTurnComplete : kNone; break;
+      case ManoeuvreType::kPullout: event_ = kPulloutRelease; break;
+      case ManoeuvreType::kZigzag: event_ = kZigzagSwitch; break;
+      default: event_ = kNone;
+    }
+  }
+
+  static constexpr double kPulloutRecord = 600.0;  // [s] recorded after the rudder is returned
+  static constexpr double kZigzagMargin = 10.0;    // [s] recorded past the last peak
+
+ private:
+  enum Event { kNone, kTurnComplete, kPulloutRelease, kZigzagSwitch, kZigzagPeak };
+  const ManoeuvreSpec& spec_;
+  bool complete_on_event_;
+  int side_ = 1;
+  int check_side_ = 1;
+  double command_ = 0.0;
+  Event event_ = kNone;
+};
+
+struct Rhs {
+  const AbkowitzModel* model;
+  const double* p;
+  double approach_speed;
+  const RudderProgramme* programme;
+  void operator()(double t, const Vec7& x, Vec7* x_dot) const {
+    model->Derivative<double>(p, x, programme->Command(t), approach_speed, x_dot, nullptr);
+  }
+};
+
+// Root of g on [a, b] with g(a) < 0 <= g(b), by the Illinois variant of regula falsi.
+template <typename G>
+double FindRoot(const G& g, double a, double b, double ga, double gb) {
+  int side = 0;
+  for (int iter = 0; iter < 100; ++iter) {
+    const double c = (a * gb - b * ga) / (gb - ga);
+    const double gc = g(c);
+    if (std::abs(b - a) < 1e-10 * std::max(1.0, std::abs(b)) || gc == 0.0) return c;
+    if (gc < 0) {
+      a = c;
+      ga = gc;
+      if (side == -1) gb *= 0.5;
+      side = -1;
+    } else {
+      b = c;
+      gb = gc;
+      if (side == 1) ga *= 0.5;
+      side = 1;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+class Recorder {
+ public:
+  Recorder(const AbkowitzModel& model, const double* p, double approach_speed, const RudderProgramme& prog,
+           const SimulationConfig& config, Trajectory* out)
+      : model_(model), p_(p), u0_(approach_speed), programme_(prog), config_(config), out_(out) {
+    if (out_ != nullptr && config_.store) {
+      for (auto& c : out_->data) c.clear();
+      out_->t.clear();
+      out_->extra.clear();
+      if (config_.extra_channels) {
+        for (const char* name : {"delta_c_deg", "delta_eff_deg", "beta_deg", "beta_rudder_deg", "U_mps"}) {
+          out_->extra.push_back({name, {}});
+        }
+      }
+    }
+  }
+
+  double next_sample() const { return next_; }
+
+  void Record(double t, const Vec7& x) {
+    next_ = static_cast<double>(++count_) * config_.sample;
+    if (out_ == nullptr || !config_.store) return;
+    out_->t.push_back(t);
+    (*out_)[Channel::kX].push_back(x[kX0]);
+    (*out_)[Channel::kY].push_back(x[kY0]);
+    (*out_)[Channel::kPsi].push_back(x[kPsi]);
+    (*out_)[Channel::kU].push_back(x[kU]);
+    (*out_)[Channel::kV].push_back(x[kV]);
+    (*out_)[Channel::kR].push_back(x[kR]);
+    (*out_)[Channel::kDelta].push_back(x[kDelta]);
+    if (config_.extra_channels) {
+      double accel[3];
+      ModelOutputs<double> o;
+      model_.Accelerations(p_, x[kU], x[kV], x[kR], x[kDelta], u0_, accel, &o);
+      const double dc = std::clamp(programme_.Command(t), -model_.rudder_max(), model_.rudder_max());
+      out_->extra[0].values.push_back(RadToDeg(dc));
+      out_->extra[1].values.push_back(RadToDeg(o.effective_rudder));
+      out_->extra[2].values.push_back(RadToDeg(o.drift));
+      out_->extra[3].values.push_back(RadToDeg(o.drift_rudder));
+      out_->extra[4].values.push_back(o.speed);
+    }
+  }
+
+ private:
+  const AbkowitzModel& model_;
+  const double* p_;
+  double u0_;
+  const RudderProgramme& programme_;
+  const SimulationConfig& config_;
+  Trajectory* out_;
+  long count_ = 0;
+  double next_ = 0.0;
+};
+
+// Why a state is not acceptable, or "" when it is.
+std::string Implausible(const Vec7& x, double approach_speed, double length) {
+  for (int i = 0; i < 7; ++i) {
+    if (!std::isfinite(x[i])) return "non-finite state";
+  }
+  if (x[kU] <= 0.01 * approach_speed) return "surge speed through zero (u = " + FormatDouble(x[kU]) + " m/s)";
+  if (std::abs(x[kV]) > 3.0 * approach_speed) return "sway speed beyond 3 U0 (spurious spin)";
+  if (std::abs(x[kR]) * length / approach_speed > 20.0) return "yaw rate beyond r' = 20 (spurious spin)";
+  return "";
+}
+
+}  // namespace
+
+SimulationStatus Simulate(const AbkowitzModel& model, const ManoeuvreSpec& manoeuvre, const SimulationConfig& config,
+                          Trajectory* out, const std::vector<double>* parameters) {
+  std::string why;
+  if (!config.IsValid(&why)) throw InputError("simulation settings: " + why);
+  const double u0 = config.approach_speed > 0 ? config.approach_speed : model.design_speed();
+  const double* p = parameters != nullptr ? parameters->data() : model.parameters().data();
+  SHIPFIT_CHECK(parameters == nullptr || static_cast<int>(parameters->size()) == model.NumParameters());
+
+  const bool to_completion = config.duration <= 0;
+  RudderProgramme programme(manoeuvre, to_completion);
+  programme.Start();
+  double t_end = to_completion ? std::min(config.max_duration, programme.ScheduledEnd()) : config.duration;
+
+  SimulationStatus status;
+  status.execute_times.push_back(0.0);
+  Rhs rhs{&model, p, u0, &programme};
+  Vec7 scale;
+  const double L = model.length();
+  scale << u0, u0, u0 / L, L, L, 1.0, 0.1;
+  Integrator<7, Rhs> integ(config.integrator, rhs, scale);
+  integ.Reset(0.0, model.ApproachState(u0));
+  Recorder recorder(model, p, u0, programme, config, out);
+  recorder.Record(0.0, integ.x());
+
+  bool complete = false;
+  while (integ.t() < t_end) {
+    const double t_limit = std::min(t_end, programme.NextBreakpoint(integ.t()));
+    const double g_prev = programme.HasEvent() ? programme.EventFunction(integ.x()) : -1.0;
+    if (!integ.Step(t_limit)) {
+      status.reason = SimulationStatus::kIntegratorFailed;
+      status.time = integ.t();
+      status.message = "the integrator could not advance at t = " + FormatDouble(integ.t()) +
+                       " s (step size underflow or step budget spent)";
+      break;
+    }
+    const std::string bad = Implausible(integ.x(), u0, L);
+    if (!bad.empty()) {
+      status.reason = SimulationStatus::kDiverged;
+      status.time = integ.t();
+      status.message = "simulation diverged at t = " + FormatDouble(std::round(integ.t() * 100) / 100) +
+                       " s: " + bad;
+      break;
+    }
+    double t_stop = integ.t();
+    bool event = false;
+    if (programme.HasEvent()) {
+      const double g_now = programme.EventFunction(integ.x());
+      if (g_prev < 0.0 && g_now >= 0.0) {
+        auto g = [&](double t) { return programme.EventFunction(integ.Interpolate(t)); };
+        t_stop = FindRoot(g, integ.t_prev(), integ.t(), g_prev, g_now);
+        event = true;
+      }
+    }
+    while (recorder.next_sample() <= t_stop + 1e-9 && recorder.next_sample() <= t_end + 1e-9) {
+      const double ts = std::min(recorder.next_sample(), t_stop);
+      recorder.Record(recorder.next_sample(), ts >= integ.t() ? integ.x() : integ.Interpolate(ts));
+    }
+    if (event) {
+      const Vec7 x_event = integ.StepFromPreviousTo(t_stop);
+      const bool done = programme.OnEvent(t_stop, &status.execute_times, &t_end);
+      t_end = std::min(t_end, config.max_duration);
+      integ.Reset(t_stop, x_event);
+      if (done) {
+        complete = true;
+        break;
+      }
+    } else if (integ.t() >= t_limit && t_limit < t_end) {
+      programme.OnBreakpoint(integ.t(), &status.execute_times);
+      integ.Reset(integ.t(), integ.x());
+    }
+  }
+  status.statistics = integ.statistics();
+  if (status.ok()) {
+    status.time = integ.t();
+    if (complete || (to_completion && integ.t() >= t_end && t_end < config.max_duration)) {
+      status.reason = SimulationStatus::kManoeuvreComplete;
+    } else {
+      status.reason = SimulationStatus::kReachedEndTime;
+      if (to_completion) {
+        status.message = "the manoeuvre did not complete within " + FormatDouble(config.max_duration) + " s";
+      }
+    }
+    // Last sample exactly at the end when it is not on the sampling grid.
+    if (out != nullptr && config.store && !out->t.empty() && integ.t() - out->t.back() > 1e-6) {
+      recorder.Record(integ.t(), integ.x());
+    }
+  }
+  return status;
+}
+
+}  // namespace shipfit

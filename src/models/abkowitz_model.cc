@@ -1,0 +1,122 @@
+#include "shipfit/models/abkowitz_model.h"
+
+#include "shipfit/core/angles.h"
+#include "shipfit/core/error.h"
+
+namespace shipfit {
+
+namespace {
+
+std::string Context(const Ship& ship, const CoefficientSet& set) {
+  return "ship '" + ship.id + "', set '" + set.name + "'";
+}
+
+}  // namespace
+
+AbkowitzModel AbkowitzModel::Build(const Ship& ship, const CoefficientSet& set, const ModelOptions& options) {
+  AbkowitzModel model;
+  model.options_ = options;
+  const std::string where = Context(ship, set);
+  auto require = [&](const std::string& what, std::optional<double> value) {
+    if (!value) throw InputError(where + ": missing particular " + what);
+    return *value;
+  };
+  model.length_ = require("L", ship.Get("L"));
+  model.design_speed_ = require("U0", ship.Get("U0"));
+  const double L = model.length_;
+
+  // Mass: m' directly, or from the displacement (m' = rho V / (rho/2 L^3) = 2 V / L^3).
+  if (auto m = ship.Get("m_prime")) {
+    model.m_ = *m;
+  } else if (auto disp = ship.Get("displacement")) {
+    model.m_ = 2.0 * *disp / (L * L * L);
+  } else {
+    throw InputError(where + ": missing particular m_prime (or displacement)");
+  }
+  if (!(model.m_ > 0)) throw InputError(where + ": the mass m' must be positive");
+  if (auto xg = ship.Get("xG_prime")) {
+    model.xg_ = *xg;
+  } else if (auto xg_m = ship.Get("xG")) {
+    model.xg_ = *xg_m / L;
+  } else {
+    throw InputError(where + ": missing particular xG_prime (or xG in m)");
+  }
+  if (auto iz = ship.Get("Iz_prime")) {
+    model.iz_ = *iz;
+  } else if (auto k = ship.Get("k_zz")) {
+    model.iz_ = model.m_ * (*k / L) * (*k / L);  // Iz' = m' (k_zz / L)^2
+  } else {
+    throw InputError(where + ": missing particular Iz_prime (or k_zz)");
+  }
+  if (!(model.iz_ > 0)) throw InputError(where + ": the yaw inertia Iz' must be positive");
+
+  model.rudder_max_ = DegToRad(require("rudder_max_deg", ship.Get("rudder_max_deg")));
+  model.rudder_rate_ = DegToRad(require("rudder_rate_max_degps", ship.Get("rudder_rate_max_degps")));
+  if (!(model.rudder_max_ > 0) || !(model.rudder_rate_ > 0)) {
+    throw InputError(where + ": rudder_max_deg and rudder_rate_max_degps must be positive");
+  }
+  // T_R -> 0 is a pure rate-limited servo; it is represented by a 0.05 s time constant, which
+  // keeps the right-hand side continuous (docs/model.md, "Rudder actuator"; docs/simulation.md).
+  const double tc = ship.Get("rudder_time_constant").value_or(0.0);
+  if (tc < 0) throw InputError(where + ": rudder_time_constant must not be negative");
+  model.rudder_tc_ = tc > 0.05 ? tc : 0.05;
+  model.x_rudder_ = options.x_rudder ? *options.x_rudder : ship.Get("x_rudder").value_or(-0.5 * L);
+  model.gamma_rudder_ =
+      options.gamma_rudder ? *options.gamma_rudder : ship.Get("gamma_rudder").value_or(1.0);
+  model.instantaneous_ = set.normalisation == SpeedNormalisation::kInstantaneous;
+  model.explicit_rigid_body_ = set.rigid_body == RigidBodyTerms::kExplicit;
+
+  for (const Coefficient& c : set.coefficients) {
+    const int index = static_cast<int>(model.parameters_.size());
+    const double sign = (set.rudder_sign == RudderSign::kPort && c.term.OddInRudder()) ? -1.0 : 1.0;
+    model.parameters_.push_back(sign * c.value());
+    model.signs_.push_back(sign);
+    model.names_.push_back(c.name);
+    switch (c.term.acceleration) {
+      case AccelerationTerm::kXudot: model.idx_xudot_ = index; continue;
+      case AccelerationTerm::kYvdot: model.idx_yvdot_ = index; continue;
+      case AccelerationTerm::kYrdot: model.idx_yrdot_ = index; continue;
+      case AccelerationTerm::kNvdot: model.idx_nvdot_ = index; continue;
+      case AccelerationTerm::kNrdot: model.idx_nrdot_ = index; continue;
+      case AccelerationTerm::kNone: break;
+    }
+    const int max_power = std::max({c.term.pu, c.term.pv, c.term.pr, c.term.pd});
+    if (max_power > 8) {
+      throw InputError(where + ": coefficient " + c.name + " has a power above 8, which shipfit does not support");
+    }
+    model.max_power_ = std::max(model.max_power_, max_power);
+    model.terms_.push_back(TermEntry{index, static_cast<int>(c.term.equation), c.term.pu, c.term.pv, c.term.pr,
+                                     c.term.pd});
+  }
+  // The mass matrix must be positive definite for the equations to be solvable.
+  const double m11 = model.m_ - (model.idx_xudot_ >= 0 ? model.parameters_[model.idx_xudot_] : 0.0);
+  const double m22 = model.m_ - (model.idx_yvdot_ >= 0 ? model.parameters_[model.idx_yvdot_] : 0.0);
+  const double m23 = model.m_ * model.xg_ - (model.idx_yrdot_ >= 0 ? model.parameters_[model.idx_yrdot_] : 0.0);
+  const double m32 = model.m_ * model.xg_ - (model.idx_nvdot_ >= 0 ? model.parameters_[model.idx_nvdot_] : 0.0);
+  const double m33 = model.iz_ - (model.idx_nrdot_ >= 0 ? model.parameters_[model.idx_nrdot_] : 0.0);
+  if (!(m11 > 0) || !(m22 * m33 - m23 * m32 > 0) || !(m22 > 0)) {
+    throw InputError(where + ": the mass matrix (m' - X'udot, m' - Y'vdot, ...) is not positive definite; "
+                     "check the signs of the acceleration derivatives");
+  }
+  model.description_ = where + " (" + EnumToString(kModelKindTable, set.model) + ", " +
+                       EnumToString(kSpeedNormalisationTable, set.normalisation) + " speed, " +
+                       EnumToString(kRigidBodyTermsTable, set.rigid_body) + " rigid-body terms, " +
+                       EnumToString(kRudderSignTable, set.rudder_sign) + "-positive rudder data" +
+                       (options.drift_correction ? ", drift-angle correction" : "") + ")";
+  return model;
+}
+
+int AbkowitzModel::IndexOf(const std::string& name) const {
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    if (names_[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+ModelState<double> AbkowitzModel::ApproachState(double approach_speed) const {
+  ModelState<double> x = ModelState<double>::Zero();
+  x[kU] = approach_speed;
+  return x;
+}
+
+}  // namespace shipfit

@@ -1,0 +1,1 @@
+shipfit_add_library(trials SOURCES trajectory.cc DEPS shipfit::core)

@@ -1,0 +1,52 @@
+#include "shipfit/core/text.h"
+
+#include <gtest/gtest.h>
+
+#include "shipfit/core/angles.h"
+#include "shipfit/core/enum_table.h"
+
+namespace shipfit {
+namespace {
+
+TEST(ParseDouble, AcceptsNumbersAndRejectsEverythingElse) {
+  double x = 0;
+  EXPECT_TRUE(ParseDouble(" -748e-5 ", &x));
+  EXPECT_DOUBLE_EQ(x, -748e-5);
+  EXPECT_FALSE(ParseDouble("", &x));
+  EXPECT_FALSE(ParseDouble("1.0abc", &x));
+  EXPECT_FALSE(ParseDouble("nan", &x));
+  EXPECT_FALSE(ParseDouble("inf", &x));
+  EXPECT_FALSE(ParseDouble("1e999", &x));
+}
+
+TEST(FormatDouble, ReadsBackExactly) {
+  for (double v : {0.1, 1.0 / 3.0, -798e-5, 123456.789, 1e-300}) {
+    double back = 0;
+    ASSERT_TRUE(ParseDouble(FormatDouble(v), &back));
+    EXPECT_EQ(back, v);
+  }
+}
+
+TEST(NormalizeAngle, WrapsToMinusPiPi) {
+  EXPECT_NEAR(NormalizeAngle(3.0 * kPi / 2.0), -kPi / 2.0, 1e-15);
+  EXPECT_NEAR(NormalizeAngle(-3.0 * kPi / 2.0), kPi / 2.0, 1e-15);
+  EXPECT_NEAR(NormalizeAngle(kPi), kPi, 1e-15);
+}
+
+enum class Colour { kRed, kBlue };
+constexpr EnumEntry<Colour> kColourTable[] = {{Colour::kRed, "red"}, {Colour::kBlue, "blue"}};
+
+TEST(EnumTable, RoundTripsEveryEntry) {
+  for (const auto& entry : kColourTable) {
+    Colour c;
+    ASSERT_TRUE(EnumFromString(kColourTable, entry.name, &c));
+    EXPECT_EQ(c, entry.value);
+    EXPECT_EQ(EnumToString(kColourTable, c), entry.name);
+  }
+  Colour c;
+  EXPECT_FALSE(EnumFromString(kColourTable, "green", &c));
+  EXPECT_EQ(JoinNames(EnumNames(kColourTable)), "red or blue");
+}
+
+}  // namespace
+}  // namespace shipfit

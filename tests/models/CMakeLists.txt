@@ -1,0 +1,1 @@
+shipfit_add_test(models_test SOURCES abkowitz_model_test.cc DEPS shipfit::manoeuvres Ceres::ceres)
