@@ -86,8 +86,9 @@ class AbkowitzModel {
 
   // Hydrodynamic accelerations du/dt, dv/dt [m/s^2], dr/dt [rad/s^2] at body velocities (u, v, r)
   // and actual rudder angle delta, for approach speed U0 (the origin of u' = (u - U0)/U).
-  template <typename T>
-  void Accelerations(const T* p, const T& u, const T& v, const T& r, const T& delta, double approach_speed,
+  // approach_speed is a scalar T so that identification can tie it to the estimated initial state.
+  template <typename T, typename S>
+  void Accelerations(const T* p, const T& u, const T& v, const T& r, const T& delta, const S& approach_speed,
                      T accel[3], ModelOutputs<T>* outputs) const;
 
   // Full simulation right-hand side with the rudder actuator driven by the commanded angle
@@ -117,14 +118,14 @@ class AbkowitzModel {
 
 // ---- template implementation ------------------------------------------------------------------
 
-template <typename T>
+template <typename T, typename S>
 void AbkowitzModel::Accelerations(const T* p, const T& u, const T& v, const T& r, const T& delta,
-                                  double approach_speed, T accel[3], ModelOutputs<T>* outputs) const {
+                                  const S& approach_speed, T accel[3], ModelOutputs<T>* outputs) const {
   using std::atan2;
   using std::sqrt;
   const double L = length_;
   const T speed = sqrt(u * u + v * v);
-  const T U = instantaneous_ ? speed : T(approach_speed);
+  const T U = instantaneous_ ? speed : T(approach_speed);  // S = double or T
   const T inv_U = T(1.0) / U;
   const T up = (u - approach_speed) * inv_U;
   const T vp = v * inv_U;

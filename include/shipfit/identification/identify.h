@@ -1,0 +1,147 @@
+// Output-error identification of Abkowitz coefficients from measured trials (docs/identification.md
+// in this repository, after the project notes on Ceres 2.1).
+//
+// Each trial is simulated open loop with its recorded rudder angle (linearly interpolated) by a
+// fixed-step RK4 under ceres::Jet; residuals are (simulated - measured) / sigma for every channel
+// present at every sample (x, y in m, psi in deg unwrapped, u, v in m/s, r in deg/s). Each trial's
+// initial state [u, v, r, x, y, psi] is estimated together with the coefficients, anchored to the
+// first sample; the approach speed U0 of the prime system is that estimated initial surge speed.
+// Multiple shooting splits each trial into segments whose node states are parameters, joined by
+// continuity residuals; a single-shooting polish follows when it helps.
+//
+//   FitConfig config;                              // which coefficients are free, priors, bounds
+//   config.free = {"Yv", "Yr", "Nv", "Nr"};
+//   IdentificationOptions options;                 // shooting, sigmas, solver settings
+//   IdentificationSummary summary;
+//   std::vector<double> p = model.parameters();    // start values in, fitted values out
+//   Identify(model, trials, config, options, &p, &summary);
+//   std::cout << summary.BriefReport();
+//
+// Coefficients are fitted in scaled form theta_j = p_j / s_j, with s_j = |start value| (or a
+// typical prime magnitude when the start is zero), so the solver, the bounds and the
+// identifiability report all work with O(1) numbers.
+#ifndef SHIPFIT_IDENTIFICATION_IDENTIFY_H_
+#define SHIPFIT_IDENTIFICATION_IDENTIFY_H_
+
+#include <array>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "shipfit/core/enum_table.h"
+#include "shipfit/core/json.h"
+#include "shipfit/models/abkowitz_model.h"
+#include "shipfit/trials/trajectory.h"
+
+namespace shipfit {
+
+enum class ShootingType { kSingle, kMultiple, kAuto };
+enum class LossType { kNone, kHuber, kCauchy };
+
+struct Prior {
+  double mean = 0.0;   // shipfit convention
+  double sigma = 0.0;  // > 0
+};
+
+// Which coefficients are free, held by priors, bounded. Names are the set's coefficient names.
+struct FitConfig {
+  std::vector<std::string> free;
+  std::map<std::string, Prior> priors;                          // internal convention
+  std::map<std::string, std::pair<double, double>> bounds;      // internal convention, lo < hi
+};
+
+struct ChannelSigmas {
+  // Measurement standard deviations in file units: m, deg, m/s, deg/s.
+  double x = 1.0, y = 1.0, psi_deg = 0.1, u = 0.02, v = 0.02, r_degps = 0.01;
+  // Sigma of a channel in SI (m, rad, m/s, rad/s).
+  double Si(Channel c) const;
+};
+
+struct IdentificationOptions {
+  ShootingType shooting = ShootingType::kAuto;  // kAuto: multiple shooting, then a single-shooting polish
+  double segment_length = 60.0;   // [s], multiple shooting
+  double max_step = 0.25;         // [s] largest RK4 step; substeps per sample interval follow
+  ChannelSigmas sigmas;
+  double continuity_factor = 1.0; // continuity sigma = factor * measurement sigma of each state
+  double initial_state_factor = 1.0;  // initial-state prior sigma = factor * measurement sigma
+  LossType loss = LossType::kNone;
+  double loss_scale = 1.0;
+  int max_iterations = 100;
+  int threads = 1;
+  bool verbose = true;            // one line per iteration on stderr
+  std::function<bool()> cancel;   // return true to stop the solve (GUI)
+
+  bool IsValid(std::string* why) const;
+};
+
+struct CoefficientEstimate {
+  std::string name;
+  int index = -1;           // into the model's parameters
+  double start = 0.0;       // internal convention
+  double value = 0.0;
+  double std_error = -1.0;  // < 0: not available
+  bool at_bound = false;
+  std::optional<Prior> prior;
+  double posterior_prior_ratio = -1.0;
+};
+
+struct TrialReport {
+  std::string file;
+  std::array<double, 6> initial_state{};  // u, v, r [m/s, m/s, rad/s], x, y [m], psi [rad]
+  std::array<double, kNumChannels> rms_before{};  // SI per channel, -1 when absent
+  std::array<double, kNumChannels> rms_after{};
+  Trajectory resimulated;  // open-loop re-simulation with the fitted coefficients (RK4, trial times)
+};
+
+struct IdentificationSummary {
+  bool converged = false;
+  bool usable = false;
+  std::string termination;  // Ceres termination type
+  std::string message;
+  std::string shooting;     // what was run, e.g. "multiple:60 + single polish"
+  double initial_cost = -1.0;
+  double final_cost = -1.0;
+  int iterations = -1;
+  int rejected_simulations = 0;  // evaluations rejected because the simulation diverged
+  double seconds = 0.0;
+  int num_residuals = 0;
+  int num_parameters = 0;
+  double residual_variance = 1.0;  // 2 final_cost / (m - n)
+  std::vector<CoefficientEstimate> coefficients;
+  bool covariance_ok = false;
+  Eigen::MatrixXd covariance;   // internal units, free coefficients
+  Eigen::MatrixXd correlation;
+  double condition_number = -1.0;  // of the column-scaled Jacobian
+  Eigen::VectorXd singular_values;
+  Eigen::VectorXd weakest_combination;  // right singular vector of the smallest singular value
+  std::vector<TrialReport> trials;
+
+  std::string BriefReport() const;
+  bool IsSolutionUsable() const { return usable; }
+};
+
+// A trial for identification: the record plus its name for reports.
+struct Trial {
+  std::string file;
+  Trajectory data;  // t and delta required; psi unwrapped by PrepareTrial
+};
+
+// Validates a trial (t strictly increasing, delta present, at least one measured channel) and
+// unwraps its heading. @throws InputError naming the file.
+Trial PrepareTrial(const std::string& file, Trajectory data);
+
+// Runs the fit. `parameters` holds the start values (internal convention) on entry and the fitted
+// ones on exit, also when the fit did not converge (the caller decides whether to keep them).
+// @throws InputError for a configuration that cannot be fitted: unknown free name, contradictory
+// bounds, fewer samples than unknowns, a start that does not simulate.
+bool Identify(const AbkowitzModel& model, const std::vector<Trial>& trials, const FitConfig& config,
+              const IdentificationOptions& options, std::vector<double>* parameters,
+              IdentificationSummary* summary);
+
+}  // namespace shipfit
+
+#endif  // SHIPFIT_IDENTIFICATION_IDENTIFY_H_

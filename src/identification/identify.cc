@@ -1,0 +1,691 @@
+#include "shipfit/identification/identify.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <Eigen/SVD>
+#include <ceres/ceres.h>
+
+#include "shipfit/core/angles.h"
+#include "shipfit/core/error.h"
+#include "shipfit/core/text.h"
+#include "trial_simulation.h"
+
+namespace shipfit {
+
+using internal::kFitStates;
+using internal::TrialSamples;
+
+double ChannelSigmas::Si(Channel c) const {
+  switch (c) {
+    case Channel::kX: return x;
+    case Channel::kY: return y;
+    case Channel::kPsi: return DegToRad(psi_deg);
+    case Channel::kU: return u;
+    case Channel::kV: return v;
+    case Channel::kR: return DegToRad(r_degps);
+    case Channel::kDelta: return 1.0;
+  }
+  return 1.0;
+}
+
+bool IdentificationOptions::IsValid(std::string* why) const {
+  for (double s : {sigmas.x, sigmas.y, sigmas.psi_deg, sigmas.u, sigmas.v, sigmas.r_degps}) {
+    if (!(s > 0) || !std::isfinite(s)) {
+      *why = "every channel sigma must be positive";
+      return false;
+    }
+  }
+  if (shooting != ShootingType::kSingle && !(segment_length > 0)) {
+    *why = "the multiple-shooting segment length must be positive";
+    return false;
+  }
+  if (!(max_step > 0)) {
+    *why = "the RK4 step must be positive";
+    return false;
+  }
+  if (loss != LossType::kNone && !(loss_scale > 0)) {
+    *why = "the robust loss scale must be positive";
+    return false;
+  }
+  if (max_iterations < 1 || threads < 1) {
+    *why = "max_iterations and threads must be at least 1";
+    return false;
+  }
+  return true;
+}
+
+Trial PrepareTrial(const std::string& file, Trajectory data) {
+  if (!data.Has(Channel::kDelta)) throw InputError(file + ": a trial needs the rudder angle column delta_deg");
+  bool any = false;
+  for (Channel c : {Channel::kX, Channel::kY, Channel::kPsi, Channel::kU, Channel::kV, Channel::kR}) {
+    any = any || data.Has(c);
+  }
+  if (!any) throw InputError(file + ": a trial needs at least one of x_m, y_m, psi_deg, u_mps, v_mps, r_degps");
+  if (data.Has(Channel::kX) != data.Has(Channel::kY)) {
+    throw InputError(file + ": positions need both x_m and y_m");
+  }
+  if (data.Has(Channel::kPsi)) {
+    auto& psi = data[Channel::kPsi];
+    for (std::size_t i = 1; i < psi.size(); ++i) {
+      const double jump = psi[i] - psi[i - 1];
+      psi[i] -= 2.0 * kPi * std::round(jump / (2.0 * kPi));
+    }
+  }
+  return Trial{file, std::move(data)};
+}
+
+std::string IdentificationSummary::BriefReport() const {
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "fit %s (%s): cost %.6g -> %.6g in %d iterations, %.2f s; %s\n",
+                converged ? "converged" : "did NOT converge", shooting.c_str(), initial_cost, final_cost, iterations,
+                seconds, termination.c_str());
+  std::string out = buf;
+  if (!message.empty()) out += "  " + message + "\n";
+  return out;
+}
+
+namespace {
+
+// State s of the fit vector <-> trajectory channel.
+constexpr Channel kStateChannel[kFitStates] = {Channel::kU, Channel::kV, Channel::kR,
+                                               Channel::kX, Channel::kY, Channel::kPsi};
+
+struct FreeMap {
+  std::vector<int> index;     // into the model parameters
+  std::vector<double> scale;  // p = scale * theta
+};
+
+struct SegmentSpec {
+  int trial = 0;
+  int i0 = 0;          // first sample (node time)
+  int i1 = 0;          // last sample integrated to
+  bool measure_last = false;  // the sample i1 is measured in this segment (last segment only)
+  bool continuity = false;    // compare the state at i1 with the next node
+};
+
+// Residuals of one segment: every measured channel at every sample, then (optionally) the
+// continuity gap to the next node. Parameter blocks: theta (if any free), node, [first node of the
+// trial, for U0], [next node].
+class SegmentResidual {
+ public:
+  SegmentResidual(const AbkowitzModel* model, const std::vector<double>* base, const FreeMap* free,
+                  const TrialSamples* samples, const SegmentSpec& seg, const double* sigma_state,
+                  const double* sigma_continuity, bool has_first, std::atomic<int>* rejected)
+      : model_(model), base_(base), free_(free), samples_(samples), seg_(seg), has_first_(has_first),
+        rejected_(rejected) {
+    for (int s = 0; s < kFitStates; ++s) {
+      sigma_[s] = sigma_state[s];
+      sigma_c_[s] = sigma_continuity[s];
+      if (!samples->measured[s].empty()) present_.push_back(s);
+    }
+  }
+
+  int NumResiduals() const {
+    const int measured_samples = seg_.i1 - seg_.i0 + (seg_.measure_last ? 1 : 0);
+    return measured_samples * static_cast<int>(present_.size()) + (seg_.continuity ? kFitStates : 0);
+  }
+
+  template <typename T>
+  bool operator()(T const* const* blocks, T* residuals) const {
+    int b = 0;
+    const int nfree = static_cast<int>(free_->index.size());
+    const T* theta = nfree > 0 ? blocks[b++] : nullptr;
+    const T* node = blocks[b++];
+    const T* first = has_first_ ? blocks[b++] : node;
+    const T* next = seg_.continuity ? blocks[b++] : nullptr;
+    std::vector<T> p(base_->size());
+    for (std::size_t i = 0; i < base_->size(); ++i) p[i] = T((*base_)[i]);
+    for (int j = 0; j < nfree; ++j) p[static_cast<std::size_t>(free_->index[static_cast<std::size_t>(j)])] = free_->scale[static_cast<std::size_t>(j)] * theta[j];
+    T x[kFitStates];
+    for (int s = 0; s < kFitStates; ++s) x[s] = node[s];
+    const T approach_speed = first[0];
+    int r = 0;
+    for (int i = seg_.i0;; ++i) {
+      if (i < seg_.i1 || seg_.measure_last) {
+        for (int s : present_) {
+          residuals[r++] = (x[s] - samples_->measured[s][static_cast<std::size_t>(i)]) / sigma_[s];
+        }
+      }
+      if (i == seg_.i1) break;
+      if (!internal::AdvanceSample(*model_, p.data(), *samples_, i, approach_speed, x)) {
+        rejected_->fetch_add(1);
+        return false;
+      }
+    }
+    if (next != nullptr) {
+      for (int s = 0; s < kFitStates; ++s) residuals[r++] = (x[s] - next[s]) / sigma_c_[s];
+    }
+    return true;
+  }
+
+ private:
+  const AbkowitzModel* model_;
+  const std::vector<double>* base_;
+  const FreeMap* free_;
+  const TrialSamples* samples_;
+  SegmentSpec seg_;
+  bool has_first_;
+  std::atomic<int>* rejected_;
+  double sigma_[kFitStates];
+  double sigma_c_[kFitStates];
+  std::vector<int> present_;
+};
+
+// (theta_j * s_j - mean) / sigma: a Gaussian prior on one free coefficient.
+class PriorCost : public ceres::CostFunction {
+ public:
+  PriorCost(int n, int j, double scale, const Prior& prior) : j_(j), scale_(scale), prior_(prior) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->push_back(n);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    residuals[0] = (parameters[0][j_] * scale_ - prior_.mean) / prior_.sigma;
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      const int n = parameter_block_sizes()[0];
+      for (int k = 0; k < n; ++k) jacobians[0][k] = 0.0;
+      jacobians[0][j_] = scale_ / prior_.sigma;
+    }
+    return true;
+  }
+
+ private:
+  int j_;
+  double scale_;
+  Prior prior_;
+};
+
+// (node_s - y_s) / sigma_s for the measured states of a trial's first sample.
+class AnchorCost : public ceres::CostFunction {
+ public:
+  AnchorCost(std::vector<int> states, std::vector<double> values, std::vector<double> sigmas)
+      : states_(std::move(states)), values_(std::move(values)), sigmas_(std::move(sigmas)) {
+    set_num_residuals(static_cast<int>(states_.size()));
+    mutable_parameter_block_sizes()->push_back(kFitStates);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const std::size_t m = states_.size();
+    for (std::size_t k = 0; k < m; ++k) {
+      residuals[k] = (parameters[0][states_[k]] - values_[k]) / sigmas_[k];
+    }
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      std::fill(jacobians[0], jacobians[0] + m * kFitStates, 0.0);
+      for (std::size_t k = 0; k < m; ++k) jacobians[0][k * kFitStates + states_[k]] = 1.0 / sigmas_[k];
+    }
+    return true;
+  }
+
+ private:
+  std::vector<int> states_;
+  std::vector<double> values_;
+  std::vector<double> sigmas_;
+};
+
+TrialSamples BuildSamples(const Trial& trial, double max_step) {
+  TrialSamples s;
+  const Trajectory& d = trial.data;
+  s.t = d.t;
+  s.delta = d[Channel::kDelta];
+  for (int k = 0; k < kFitStates; ++k) {
+    if (d.Has(kStateChannel[k])) s.measured[k] = d[kStateChannel[k]];
+  }
+  for (std::size_t i = 0; i + 1 < s.t.size(); ++i) {
+    s.substeps.push_back(std::max(1, static_cast<int>(std::ceil((s.t[i + 1] - s.t[i]) / max_step - 1e-9))));
+  }
+  return s;
+}
+
+// A guess of the full state at sample i: measured channels as they are, the rest from finite
+// differences of positions and heading (or the approach values).
+std::array<double, kFitStates> GuessState(const TrialSamples& s, int i, double design_speed) {
+  std::array<double, kFitStates> x{};
+  const std::size_t n = s.t.size();
+  const std::size_t a = static_cast<std::size_t>(std::max(0, i - 1));
+  const std::size_t b = std::min(n - 1, static_cast<std::size_t>(i) + 1);
+  const double dt = s.t[b] - s.t[a];
+  const bool pos = !s.measured[3].empty();
+  const bool psi = !s.measured[5].empty();
+  const std::size_t ii = static_cast<std::size_t>(i);
+  x[5] = psi ? s.measured[5][ii] : 0.0;
+  x[3] = pos ? s.measured[3][ii] : 0.0;
+  x[4] = pos ? s.measured[4][ii] : 0.0;
+  x[0] = design_speed;
+  x[1] = 0.0;
+  x[2] = 0.0;
+  if (pos && dt > 0) {
+    const double xd = (s.measured[3][b] - s.measured[3][a]) / dt;
+    const double yd = (s.measured[4][b] - s.measured[4][a]) / dt;
+    const double c = std::cos(x[5]), sn = std::sin(x[5]);
+    x[0] = c * xd + sn * yd;
+    x[1] = -sn * xd + c * yd;
+  }
+  if (psi && dt > 0) x[2] = (s.measured[5][b] - s.measured[5][a]) / dt;
+  for (int k = 0; k < 3; ++k) {
+    if (!s.measured[k].empty()) x[static_cast<std::size_t>(k)] = s.measured[k][ii];
+  }
+  if (!(x[0] > 0.05 * design_speed)) x[0] = design_speed;
+  return x;
+}
+
+// Open-loop re-simulation of a whole trial (double) from the initial state x0; false on divergence.
+bool Resimulate(const AbkowitzModel& model, const std::vector<double>& p, const TrialSamples& s,
+                const std::array<double, kFitStates>& x0, std::vector<std::array<double, kFitStates>>* states) {
+  std::array<double, kFitStates> x = x0;
+  states->assign(1, x);
+  for (std::size_t i = 0; i + 1 < s.t.size(); ++i) {
+    if (!internal::AdvanceSample(model, p.data(), s, static_cast<int>(i), x0[0], x.data())) return false;
+    states->push_back(x);
+  }
+  return true;
+}
+
+class ProgressPrinter : public ceres::IterationCallback {
+ public:
+  ProgressPrinter(bool verbose, const std::function<bool()>& cancel, const std::string& stage)
+      : verbose_(verbose), cancel_(cancel), stage_(stage) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (verbose_) {
+      std::fprintf(stderr, "[%s] iter %3d  cost %.6e  step %.3e  tr_radius %.2e  %s  %.2f s\n", stage_.c_str(),
+                   s.iteration, s.cost, s.step_norm, s.trust_region_radius,
+                   s.step_is_successful ? "ok" : "rejected", s.cumulative_time_in_seconds);
+    }
+    if (cancel_ && cancel_()) return ceres::SOLVER_ABORT;
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  bool verbose_;
+  const std::function<bool()>& cancel_;
+  std::string stage_;
+};
+
+struct Stage {
+  bool multiple = false;
+  ceres::Solver::Summary summary;
+};
+
+}  // namespace
+
+bool Identify(const AbkowitzModel& model, const std::vector<Trial>& trials, const FitConfig& config,
+              const IdentificationOptions& options, std::vector<double>* parameters,
+              IdentificationSummary* summary) {
+  const auto clock_start = std::chrono::steady_clock::now();
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("fit options: " + why);
+  if (trials.empty()) throw InputError("no trial to fit");
+  SHIPFIT_CHECK(static_cast<int>(parameters->size()) == model.NumParameters());
+  *summary = IdentificationSummary();
+
+  // ---- free coefficients, scales, priors, bounds -------------------------------------------
+  FreeMap free;
+  for (const std::string& name : config.free) {
+    const int idx = model.IndexOf(name);
+    if (idx < 0) throw InputError("free coefficient '" + name + "' is not in the set");
+    if (std::find(free.index.begin(), free.index.end(), idx) != free.index.end()) {
+      throw InputError("free coefficient '" + name + "' is given twice");
+    }
+    free.index.push_back(idx);
+    const double start = (*parameters)[static_cast<std::size_t>(idx)];
+    // Typical prime magnitude when the start is zero.
+    free.scale.push_back(std::abs(start) > 1e-12 ? std::abs(start) : 1e-4);
+  }
+  for (const auto& [name, bound] : config.bounds) {
+    if (std::find(config.free.begin(), config.free.end(), name) == config.free.end()) {
+      throw InputError("bound on '" + name + "', which is not a free coefficient");
+    }
+    if (!(bound.first < bound.second)) throw InputError("bound on '" + name + "': the lower bound must be below the upper");
+    const double start = (*parameters)[static_cast<std::size_t>(model.IndexOf(name))];
+    if (start < bound.first || start > bound.second) {
+      throw InputError("bound on '" + name + "': the start value " + FormatDouble(start) + " lies outside it");
+    }
+  }
+  for (const auto& [name, prior] : config.priors) {
+    if (model.IndexOf(name) < 0) throw InputError("prior on '" + name + "', which is not in the set");
+    if (!(prior.sigma > 0)) throw InputError("prior on '" + name + "': sigma must be positive");
+  }
+  const int nfree = static_cast<int>(free.index.size());
+
+  // ---- trials -----------------------------------------------------------------------------
+  std::vector<TrialSamples> samples;
+  int measurements = 0;
+  for (const Trial& trial : trials) {
+    samples.push_back(BuildSamples(trial, options.max_step));
+    for (int s = 0; s < kFitStates; ++s) measurements += static_cast<int>(samples.back().measured[s].size());
+  }
+  const int unknowns = nfree + kFitStates * static_cast<int>(trials.size());
+  if (measurements < unknowns) {
+    throw InputError("the trials hold " + std::to_string(measurements) + " measurements, fewer than the " +
+                     std::to_string(unknowns) + " unknowns (free coefficients and initial states)");
+  }
+  double sigma_state[kFitStates], sigma_cont[kFitStates];
+  for (int s = 0; s < kFitStates; ++s) {
+    sigma_state[s] = options.sigmas.Si(kStateChannel[s]);
+    sigma_cont[s] = options.continuity_factor * sigma_state[s];
+  }
+
+  // The start must simulate: fail with a clear message before Ceres does.
+  const std::vector<double> start_parameters = *parameters;
+  std::vector<std::array<double, kFitStates>> initial_states;
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    initial_states.push_back(GuessState(samples[k], 0, model.design_speed()));
+  }
+
+  double total_duration = 0.0;
+  for (const auto& s : samples) total_duration = std::max(total_duration, s.t.back() - s.t.front());
+  const bool use_multiple = options.shooting == ShootingType::kMultiple ||
+                            (options.shooting == ShootingType::kAuto && total_duration > 1.5 * options.segment_length);
+
+  std::vector<double> theta(static_cast<std::size_t>(nfree));
+  for (int j = 0; j < nfree; ++j) theta[static_cast<std::size_t>(j)] = (*parameters)[static_cast<std::size_t>(free.index[static_cast<std::size_t>(j)])] / free.scale[static_cast<std::size_t>(j)];
+
+  std::atomic<int> rejected{0};
+  std::vector<std::string> stages_run;
+  ceres::Solver::Summary last;
+  std::unique_ptr<ceres::Problem> final_problem;
+  std::vector<std::vector<std::array<double, kFitStates>>> final_nodes;
+
+  // Builds and solves one problem; nodes hold the node states (updated in place).
+  auto solve = [&](bool multiple, std::vector<std::vector<std::array<double, kFitStates>>>* nodes,
+                   std::vector<std::vector<int>>* node_samples, ceres::Solver::Summary* out) {
+    ceres::Problem::Options problem_options;
+    auto problem = std::make_unique<ceres::Problem>(problem_options);
+    double* theta_ptr = theta.data();
+    if (nfree > 0) {
+      problem->AddParameterBlock(theta_ptr, nfree);
+      for (int j = 0; j < nfree; ++j) {
+        const std::string& name = config.free[static_cast<std::size_t>(j)];
+        auto it = config.bounds.find(name);
+        if (it != config.bounds.end()) {
+          problem->SetParameterLowerBound(theta_ptr, j, it->second.first / free.scale[static_cast<std::size_t>(j)]);
+          problem->SetParameterUpperBound(theta_ptr, j, it->second.second / free.scale[static_cast<std::size_t>(j)]);
+        }
+        auto pr = config.priors.find(name);
+        if (pr != config.priors.end()) {
+          problem->AddResidualBlock(new PriorCost(nfree, j, free.scale[static_cast<std::size_t>(j)], pr->second), nullptr, theta_ptr);
+        }
+      }
+    }
+    for (std::size_t k = 0; k < trials.size(); ++k) {
+      const TrialSamples& s = samples[k];
+      const int n = static_cast<int>(s.t.size());
+      std::vector<int>& ns = (*node_samples)[k];
+      auto& nd = (*nodes)[k];
+      if (ns.empty()) {
+        ns.push_back(0);
+        if (multiple) {
+          double next_time = s.t[0] + options.segment_length;
+          for (int i = 1; i < n - 1; ++i) {
+            if (s.t[static_cast<std::size_t>(i)] >= next_time - 1e-9 && (n - 1 - i) >= 3) {
+              ns.push_back(i);
+              next_time = s.t[static_cast<std::size_t>(i)] + options.segment_length;
+            }
+          }
+        }
+        nd.clear();
+        for (int i : ns) nd.push_back(i == 0 ? initial_states[k] : GuessState(s, i, model.design_speed()));
+      }
+      for (auto& node : nd) problem->AddParameterBlock(node.data(), kFitStates);
+      // Unobservable entries of the first node are held: positions when no position is measured,
+      // heading when neither heading nor positions are.
+      std::vector<int> held;
+      if (s.measured[3].empty()) held = {3, 4};
+      if (s.measured[5].empty() && s.measured[3].empty()) held.push_back(5);
+      if (!held.empty()) problem->SetManifold(nd[0].data(), new ceres::SubsetManifold(kFitStates, held));
+      // Anchor of the first node to the first sample.
+      std::vector<int> st;
+      std::vector<double> val, sig;
+      for (int q = 0; q < kFitStates; ++q) {
+        if (!s.measured[q].empty()) {
+          st.push_back(q);
+          val.push_back(s.measured[q][0]);
+          sig.push_back(options.initial_state_factor * sigma_state[q]);
+        }
+      }
+      problem->AddResidualBlock(new AnchorCost(st, val, sig), nullptr, nd[0].data());
+      for (std::size_t seg = 0; seg < ns.size(); ++seg) {
+        SegmentSpec spec;
+        spec.trial = static_cast<int>(k);
+        spec.i0 = ns[seg];
+        const bool last_segment = seg + 1 == ns.size();
+        spec.i1 = last_segment ? n - 1 : ns[seg + 1];
+        spec.measure_last = last_segment;
+        spec.continuity = !last_segment;
+        auto* functor = new SegmentResidual(&model, parameters, &free, &s, spec, sigma_state, sigma_cont, seg > 0,
+                                            &rejected);
+        auto* cost = new ceres::DynamicAutoDiffCostFunction<SegmentResidual, 16>(functor);
+        std::vector<double*> blocks;
+        if (nfree > 0) {
+          cost->AddParameterBlock(nfree);
+          blocks.push_back(theta_ptr);
+        }
+        cost->AddParameterBlock(kFitStates);
+        blocks.push_back(nd[seg].data());
+        if (seg > 0) {
+          cost->AddParameterBlock(kFitStates);
+          blocks.push_back(nd[0].data());
+        }
+        if (!last_segment) {
+          cost->AddParameterBlock(kFitStates);
+          blocks.push_back(nd[seg + 1].data());
+        }
+        cost->SetNumResiduals(functor->NumResiduals());
+        ceres::LossFunction* loss = nullptr;
+        if (options.loss == LossType::kHuber) loss = new ceres::HuberLoss(options.loss_scale);
+        if (options.loss == LossType::kCauchy) loss = new ceres::CauchyLoss(options.loss_scale);
+        problem->AddResidualBlock(cost, loss, blocks);
+      }
+    }
+    ceres::Solver::Options so;
+    so.linear_solver_type = multiple ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_QR;
+    so.max_num_iterations = options.max_iterations;
+    so.num_threads = options.threads;
+    so.function_tolerance = 1e-10;
+    so.gradient_tolerance = 1e-12;
+    so.parameter_tolerance = 1e-10;
+    so.logging_type = ceres::SILENT;
+    so.minimizer_progress_to_stdout = false;
+    ProgressPrinter printer(options.verbose, options.cancel, multiple ? "multiple" : "single");
+    so.callbacks.push_back(&printer);
+    ceres::Solve(so, problem.get(), out);
+    return problem;
+  };
+
+  // Check that the start simulates.
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    std::vector<std::array<double, kFitStates>> states;
+    if (!use_multiple && !Resimulate(model, *parameters, samples[k], initial_states[k], &states)) {
+      throw InputError(trials[k].file + ": the start coefficients do not simulate this trial (the open-loop "
+                       "simulation diverges); try --shooting multiple:30 or better start values");
+    }
+  }
+
+  std::vector<std::vector<std::array<double, kFitStates>>> nodes(trials.size());
+  std::vector<std::vector<int>> node_samples(trials.size());
+  double initial_cost = -1.0;
+  ceres::Solver::Summary solver_summary;
+  std::unique_ptr<ceres::Problem> problem;
+  if (use_multiple) {
+    problem = solve(true, &nodes, &node_samples, &solver_summary);
+    initial_cost = solver_summary.initial_cost;
+    stages_run.push_back("multiple:" + FormatDouble(options.segment_length));
+    // Single-shooting polish from the multiple-shooting estimate: the true output-error optimum.
+    if (solver_summary.IsSolutionUsable() && options.shooting == ShootingType::kAuto) {
+      const std::vector<double> theta_ms = theta;
+      const auto nodes_ms = nodes;
+      std::vector<std::vector<std::array<double, kFitStates>>> single_nodes(trials.size());
+      std::vector<std::vector<int>> single_samples(trials.size());
+      bool simulates = true;
+      std::vector<double> p_ms = *parameters;
+      for (int j = 0; j < nfree; ++j) p_ms[static_cast<std::size_t>(free.index[static_cast<std::size_t>(j)])] = theta[static_cast<std::size_t>(j)] * free.scale[static_cast<std::size_t>(j)];
+      for (std::size_t k = 0; k < trials.size(); ++k) {
+        initial_states[k] = nodes_ms[k][0];
+        std::vector<std::array<double, kFitStates>> states;
+        simulates = simulates && Resimulate(model, p_ms, samples[k], initial_states[k], &states);
+      }
+      if (simulates) {
+        ceres::Solver::Summary polish;
+        auto polished = solve(false, &single_nodes, &single_samples, &polish);
+        if (polish.IsSolutionUsable()) {
+          problem = std::move(polished);
+          solver_summary.iterations.insert(solver_summary.iterations.end(), polish.iterations.begin(),
+                                           polish.iterations.end());
+          const double ms_iterations = static_cast<double>(solver_summary.iterations.size());
+          (void)ms_iterations;
+          const int total_iterations = static_cast<int>(solver_summary.iterations.size());
+          solver_summary.termination_type = polish.termination_type;
+          solver_summary.message = polish.message;
+          solver_summary.final_cost = polish.final_cost;
+          // Move, not copy: the problem holds pointers into these node arrays.
+          nodes = std::move(single_nodes);
+          node_samples = std::move(single_samples);
+          stages_run.push_back("single polish");
+          summary->iterations = total_iterations;
+        } else {
+          theta = theta_ms;
+          stages_run.push_back("single polish failed, multiple-shooting result kept");
+        }
+      } else {
+        stages_run.push_back("single polish skipped: the estimate does not simulate open loop");
+      }
+    }
+  } else {
+    problem = solve(false, &nodes, &node_samples, &solver_summary);
+    initial_cost = solver_summary.initial_cost;
+    stages_run.push_back("single");
+  }
+
+  // ---- results ------------------------------------------------------------------------------
+  for (int j = 0; j < nfree; ++j) {
+    (*parameters)[static_cast<std::size_t>(free.index[static_cast<std::size_t>(j)])] = theta[static_cast<std::size_t>(j)] * free.scale[static_cast<std::size_t>(j)];
+  }
+  summary->initial_cost = initial_cost;
+  summary->final_cost = solver_summary.final_cost;
+  if (summary->iterations < 0) summary->iterations = static_cast<int>(solver_summary.iterations.size()) - 1;
+  summary->termination = ceres::TerminationTypeToString(solver_summary.termination_type);
+  summary->converged = solver_summary.termination_type == ceres::CONVERGENCE;
+  summary->usable = solver_summary.IsSolutionUsable();
+  summary->message = solver_summary.message;
+  summary->rejected_simulations = rejected.load();
+  for (std::size_t k = 0; k < stages_run.size(); ++k) summary->shooting += (k ? " + " : "") + stages_run[k];
+  summary->num_residuals = problem->NumResiduals();
+  summary->num_parameters = nfree + static_cast<int>(problem->NumParameters()) - nfree;
+  const int dof = problem->NumResiduals() - problem->NumParameters();
+  summary->residual_variance = dof > 0 ? 2.0 * summary->final_cost / dof : 1.0;
+
+  for (int j = 0; j < nfree; ++j) {
+    CoefficientEstimate e;
+    e.index = free.index[static_cast<std::size_t>(j)];
+    e.name = config.free[static_cast<std::size_t>(j)];
+    e.start = start_parameters[static_cast<std::size_t>(e.index)];
+    e.value = (*parameters)[static_cast<std::size_t>(e.index)];
+    auto it = config.bounds.find(e.name);
+    if (it != config.bounds.end()) {
+      const double tol = 1e-9 * std::max(1.0, std::abs(e.value));
+      e.at_bound = std::abs(e.value - it->second.first) < tol || std::abs(e.value - it->second.second) < tol;
+    }
+    auto pr = config.priors.find(e.name);
+    if (pr != config.priors.end()) e.prior = pr->second;
+    summary->coefficients.push_back(e);
+  }
+
+  // Covariance of the scaled coefficients, scaled by the residual variance (identification.md §9).
+  if (nfree > 0) {
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.num_threads = options.threads;
+    ceres::Covariance covariance(co);
+    std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
+    if (covariance.Compute(blocks, problem.get())) {
+      Eigen::MatrixXd c_theta(nfree, nfree);
+      covariance.GetCovarianceBlock(theta.data(), theta.data(), c_theta.data());
+      Eigen::VectorXd s(nfree);
+      for (int j = 0; j < nfree; ++j) s[j] = free.scale[static_cast<std::size_t>(j)];
+      summary->covariance = s.asDiagonal() * c_theta * s.asDiagonal() * summary->residual_variance;
+      summary->covariance_ok = true;
+      summary->correlation.resize(nfree, nfree);
+      for (int a = 0; a < nfree; ++a) {
+        for (int b = 0; b < nfree; ++b) {
+          summary->correlation(a, b) =
+              summary->covariance(a, b) / std::sqrt(summary->covariance(a, a) * summary->covariance(b, b));
+        }
+        auto& e = summary->coefficients[static_cast<std::size_t>(a)];
+        e.std_error = std::sqrt(summary->covariance(a, a));
+        if (e.prior) e.posterior_prior_ratio = e.std_error / e.prior->sigma;
+      }
+    } else {
+      summary->message += (summary->message.empty() ? "" : "; ") +
+                          std::string("covariance not computable: the free coefficients are not identifiable "
+                                      "from these trials (see the weakest combination)");
+    }
+    // Identifiability: SVD of the column-scaled Jacobian of the coefficient columns.
+    ceres::Problem::EvaluateOptions eo;
+    eo.parameter_blocks = {theta.data()};
+    for (auto& nd : nodes) {
+      for (auto& node : nd) eo.parameter_blocks.push_back(node.data());
+    }
+    eo.num_threads = options.threads;
+    ceres::CRSMatrix crs;
+    double cost = 0.0;
+    if (problem->Evaluate(eo, &cost, nullptr, nullptr, &crs)) {
+      Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, nfree);
+      for (int row = 0; row < crs.num_rows; ++row) {
+        for (int k = crs.rows[static_cast<std::size_t>(row)]; k < crs.rows[static_cast<std::size_t>(row) + 1]; ++k) {
+          const int col = crs.cols[static_cast<std::size_t>(k)];
+          if (col < nfree) j(row, col) = crs.values[static_cast<std::size_t>(k)];
+        }
+      }
+      for (int col = 0; col < nfree; ++col) {
+        // d r / d p_j * |p_j| = d r / d theta_j * |p_j| / s_j.
+        const double pj = std::abs(theta[static_cast<std::size_t>(col)]);
+        const double norm = j.col(col).norm();
+        j.col(col) *= pj > 1e-12 ? pj : (norm > 0 ? 1.0 / norm : 1.0);
+      }
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeThinV);
+      summary->singular_values = svd.singularValues();
+      const double smin = svd.singularValues()(nfree - 1);
+      summary->condition_number = smin > 0 ? svd.singularValues()(0) / smin : std::numeric_limits<double>::infinity();
+      summary->weakest_combination = svd.matrixV().col(nfree - 1);
+    }
+  }
+
+  // Per-trial reports: initial state, RMS before (start coefficients, guessed initial state) and
+  // after (fitted, estimated initial state), and the re-simulated record.
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    TrialReport report;
+    report.file = trials[k].file;
+    for (int s = 0; s < kFitStates; ++s) report.initial_state[static_cast<std::size_t>(s)] = nodes[k][0][static_cast<std::size_t>(s)];
+    auto rms = [&](const std::vector<double>& p, const std::array<double, kFitStates>& x0,
+                   std::array<double, kNumChannels>* out, Trajectory* traj) {
+      out->fill(-1.0);
+      std::vector<std::array<double, kFitStates>> states;
+      if (!Resimulate(model, p, samples[k], x0, &states)) return;
+      for (int s = 0; s < kFitStates; ++s) {
+        const auto& m = samples[k].measured[s];
+        if (m.empty()) continue;
+        double sum = 0.0;
+        for (std::size_t i = 0; i < m.size(); ++i) sum += (states[i][static_cast<std::size_t>(s)] - m[i]) * (states[i][static_cast<std::size_t>(s)] - m[i]);
+        (*out)[static_cast<std::size_t>(kStateChannel[s])] = std::sqrt(sum / static_cast<double>(m.size()));
+      }
+      if (traj != nullptr) {
+        traj->t = samples[k].t;
+        for (int s = 0; s < kFitStates; ++s) {
+          auto& ch = (*traj)[kStateChannel[s]];
+          ch.clear();
+          for (const auto& st : states) ch.push_back(st[static_cast<std::size_t>(s)]);
+        }
+        (*traj)[Channel::kDelta] = samples[k].delta;
+      }
+    };
+    rms(start_parameters, GuessState(samples[k], 0, model.design_speed()), &report.rms_before, nullptr);
+    rms(*parameters, report.initial_state, &report.rms_after, &report.resimulated);
+    summary->trials.push_back(std::move(report));
+  }
+  summary->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+  return summary->converged;
+}
+
+}  // namespace shipfit

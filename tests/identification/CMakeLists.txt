@@ -1,0 +1,1 @@
+shipfit_add_test(identification_test SOURCES identify_test.cc DEPS shipfit::identification)
