@@ -3,7 +3,7 @@
 #   core <- integrators  <- manoeuvres
 #   core <- trials <- characteristics;  core <- verification
 foreach(module core coefficients trials integrators models characteristics verification manoeuvres
-               identification analysis)
+               identification estimation analysis plotting)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -6,7 +6,7 @@ target_compile_definitions(shipfit_test_utilities PRIVATE
   SHIPFIT_BINARY_DIR_DEFAULT="${PROJECT_BINARY_DIR}")
 
 foreach(module core coefficients trials integrators models characteristics verification manoeuvres
-               identification analysis tools)
+               identification estimation analysis plotting tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,21 +1,57 @@
 // shipfit: the one command-line tool. Each subcommand lives in tools/commands/<cmd>.{h,cc} and
-// exposes Register<Cmd>(CLI::App*, <Cmd>Args*) and Run<Cmd>(const <Cmd>Args&).
+// exposes Register<Cmd>(CLI::App*, <Cmd>Args*) and Run<Cmd>(const <Cmd>Args&). Run validates its
+// inputs before any heavy work; bad input (shipfit::InputError) becomes one line on stderr and a
+// non-zero exit code, with nothing written.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 
 #include <CLI/CLI.hpp>
+#include <glog/logging.h>
 
+#include "commands/characteristics.h"
+#include "commands/check.h"
 #include "commands/common.h"
+#include "commands/fit.h"
+#include "commands/gci.h"
+#include "commands/simulate.h"
 #include "shipfit/core/error.h"
 #include "shipfit/version.h"
 
 int main(int argc, char** argv) {
+  google::InitGoogleLogging(argv[0]);  // Ceres logs through glog
   shipfit::tools::SetCommandLine(argc, argv);
   CLI::App app{"shipfit: ship manoeuvring prediction and hydrodynamic-derivative identification"};
   app.set_version_flag("--version", std::string("shipfit ") + SHIPFIT_VERSION_STRING);
   app.require_subcommand(1);
+  app.footer("Run 'shipfit <command> --help' for the options and an example of each command.");
+
+  shipfit::tools::SimulateArgs simulate_args;
+  shipfit::tools::RegisterSimulate(&app, &simulate_args);
+  shipfit::tools::CharacteristicsArgs characteristics_args;
+  shipfit::tools::RegisterCharacteristics(&app, &characteristics_args);
+  shipfit::tools::CheckArgs check_args;
+  shipfit::tools::RegisterCheck(&app, &check_args);
+  shipfit::tools::FitArgs fit_args;
+  shipfit::tools::RegisterFit(&app, &fit_args);
+  shipfit::tools::GciArgs gci_args;
+  shipfit::tools::RegisterGci(&app, &gci_args);
 
   CLI11_PARSE(app, argc, argv);
+  const std::string command = app.get_subcommands().front()->get_name();
+  try {
+    if (command == "simulate") return shipfit::tools::RunSimulate(simulate_args);
+    if (command == "characteristics") return shipfit::tools::RunCharacteristics(characteristics_args);
+    if (command == "check") return shipfit::tools::RunCheck(check_args);
+    if (command == "fit") return shipfit::tools::RunFit(fit_args);
+    if (command == "gci") return shipfit::tools::RunGci(gci_args);
+  } catch (const shipfit::InputError& e) {
+    std::fprintf(stderr, "shipfit %s: error: %s\n", command.c_str(), e.what());
+    return EXIT_FAILURE;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shipfit %s: error: %s\n", command.c_str(), e.what());
+    return EXIT_FAILURE;
+  }
+  std::fprintf(stderr, "shipfit: unknown command '%s'\n", command.c_str());
   return EXIT_FAILURE;
 }

@@ -1,0 +1,1 @@
+shipfit_add_library(verification SOURCES convergence.cc DEPS shipfit::core)

@@ -1,0 +1,38 @@
+#ifndef SHIPFIT_TOOLS_COMMANDS_FIT_H_
+#define SHIPFIT_TOOLS_COMMANDS_FIT_H_
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace shipfit::tools {
+
+struct FitArgs {
+  std::string ship;
+  std::string set;
+  std::vector<std::string> trials;
+  std::string free;
+  std::string fixed;
+  std::vector<std::string> bounds;
+  double prior_sigma = 0.0;
+  std::vector<std::string> priors;
+  std::string loss = "none";
+  std::string shooting = "auto";
+  std::string sigma;
+  std::string start = "database";
+  int max_iterations = 100;
+  int threads = 1;
+  std::string out;
+  bool in_place = false;
+  bool write_anyway = false;
+  std::string report;
+  bool quiet = false;
+};
+
+void RegisterFit(CLI::App* app, FitArgs* args);
+int RunFit(const FitArgs& args);
+
+}  // namespace shipfit::tools
+
+#endif  // SHIPFIT_TOOLS_COMMANDS_FIT_H_

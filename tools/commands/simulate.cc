@@ -1,0 +1,109 @@
+#include "commands/simulate.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "commands/characteristics.h"
+#include "commands/common.h"
+#include "shipfit/coefficients/database.h"
+#include "shipfit/core/error.h"
+#include "shipfit/core/file.h"
+#include "shipfit/core/json.h"
+#include "shipfit/core/text.h"
+#include "shipfit/manoeuvres/simulate.h"
+#include "shipfit/version.h"
+
+namespace shipfit::tools {
+
+void RegisterSimulate(CLI::App* app, SimulateArgs* args) {
+  CLI::App* cmd = app->add_subcommand("simulate", "Simulate a manoeuvre of a ship from the coefficient database");
+  cmd->add_option("--ship", args->ship, "Database file, optionally #ship-id (default: the file's first ship)")
+      ->required();
+  cmd->add_option("--set", args->set, "Coefficient set name (default: the ship's first set)");
+  cmd->add_option("--manoeuvre", args->manoeuvre,
+                  "turn:35 | turn:-35 | zigzag:10/10 | zigzag:-20/20 | pullout:35 | spiral | rudder:FILE.csv")
+      ->required();
+  cmd->add_option("--speed", args->speed, "Approach speed U0 in m/s (default: the ship's U0)");
+  cmd->add_option("--duration", args->duration, "Duration in s (default: until the manoeuvre is complete)");
+  cmd->add_option("--integrator", args->integrator, "rk4 | cashkarp | dopri")
+      ->check(CLI::IsMember(EnumNames(kIntegratorTypeTable)));
+  cmd->add_option("--tolerance", args->tolerance, "Relative tolerance of the adaptive integrators");
+  cmd->add_option("--step", args->step, "Fixed step of RK4 in s");
+  cmd->add_option("--sample", args->sample, "Output sample interval in s");
+  cmd->add_flag("--drift-correction", args->drift_correction,
+                "Evaluate the rudder terms at the effective angle delta - beta_R (drift angle at the rudder)");
+  cmd->add_option("--out", args->out, "Run CSV to write (t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,delta_deg,...)")
+      ->required();
+  cmd->add_option("--summary", args->summary, "Characteristics JSON to write");
+  cmd->footer(
+      "Example:\n  shipfit simulate --ship coefficients/mariner.xml --manoeuvre turn:35 --out turn35.csv "
+      "--summary turn35.json\n  shipfit simulate --ship coefficients/mariner.xml#mariner --set chislett1965-linear "
+      "--manoeuvre zigzag:10/10 --integrator rk4 --step 0.05 --out zz.csv");
+}
+
+int RunSimulate(const SimulateArgs& args) {
+  const ShipReference ref = ParseShipReference(args.ship);
+  const Database db = ReadDatabase(ref.file);
+  const Ship& ship = db.FindShip(ref.id);
+  const CoefficientSet& set = ship.FindSet(args.set);
+  ModelOptions model_options;
+  model_options.drift_correction = args.drift_correction;
+  const AbkowitzModel model = AbkowitzModel::Build(ship, set, model_options);
+  const ManoeuvreSpec manoeuvre = ManoeuvreSpec::Parse(args.manoeuvre);
+
+  SimulationConfig config;
+  EnumFromString(kIntegratorTypeTable, args.integrator, &config.integrator.type);
+  config.integrator.tolerance = args.tolerance;
+  config.integrator.step = args.step;
+  config.approach_speed = args.speed;
+  config.duration = args.duration;
+  config.sample = args.sample;
+  std::string why;
+  if (!config.IsValid(&why)) throw InputError(why);
+  const double u0 = args.speed > 0 ? args.speed : model.design_speed();
+
+  Trajectory run;
+  const SimulationStatus status = Simulate(model, manoeuvre, config, &run);
+  if (!status.ok()) throw InputError(ref.file + ": ship '" + ship.id + "', set '" + set.name + "': " + status.message);
+
+  run.comments = {
+      "shipfit " + std::string(SHIPFIT_VERSION_STRING) + " simulate",
+      "ship: " + ship.id,
+      "set: " + set.name,
+      "model: " + model.description(),
+      "manoeuvre: " + manoeuvre.text,
+      "U0_mps: " + FormatDouble(u0),
+      "L_m: " + FormatDouble(model.length()),
+      "integrator: " + args.integrator +
+          (config.integrator.type == IntegratorType::kRk4 ? " step " + FormatDouble(args.step) + " s"
+                                                          : " tolerance " + FormatDouble(args.tolerance)),
+      "drift_correction: " + std::string(args.drift_correction ? "on" : "off"),
+      "execute_times_s: " + [&] {
+        std::string s;
+        for (double t : status.execute_times) s += (s.empty() ? "" : " ") + FormatDouble(t);
+        return s;
+      }(),
+      "rudder: delta_deg positive = starboard",
+      "command: " + CommandLine(),
+  };
+  if (!status.message.empty()) run.comments.push_back("note: " + status.message);
+
+  std::string report;
+  Json summary = CharacteristicsFor(run, manoeuvre, model.length(), u0, &report);
+  summary.Set("ship", ship.id).Set("set", set.name).Set("manoeuvre", manoeuvre.text).Set("U0_mps", u0);
+  summary.Set("integrator", args.integrator).Set("steps", static_cast<double>(status.statistics.steps));
+  summary.Set("status", status.reason == SimulationStatus::kManoeuvreComplete ? "complete" : "end_time");
+
+  // All outputs are prepared before anything is written; each file is written atomically.
+  WriteFileAtomically(args.out, TrajectoryToCsv(run));
+  if (!args.summary.empty()) WriteFileAtomically(args.summary, summary.Dump());
+  std::printf("%s: %s, %s\n", ship.name.empty() ? ship.id.c_str() : ship.name.c_str(), set.name.c_str(),
+              manoeuvre.Describe().c_str());
+  std::printf("U0 = %.4f m/s, L = %.2f m, %ld steps (%s), %zu samples -> %s\n", u0, model.length(),
+              status.statistics.steps, args.integrator.c_str(), run.size(), args.out.c_str());
+  if (!status.message.empty()) std::printf("note: %s\n", status.message.c_str());
+  std::printf("%s", report.c_str());
+  return EXIT_SUCCESS;
+}
+
+}  // namespace shipfit::tools
