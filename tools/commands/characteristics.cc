@@ -5,156 +5,13 @@
 #include <cstdlib>
 
 #include "commands/common.h"
-#include "shipfit/characteristics/pullout.h"
-#include "shipfit/characteristics/turning.h"
-#include "shipfit/characteristics/zigzag.h"
+#include "shipfit/analysis/manoeuvre_characteristics.h"
 #include "shipfit/coefficients/database.h"
-#include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/text.h"
 
 namespace shipfit::tools {
-
-namespace {
-
-std::string Line(const char* label, const std::optional<double>& value, const char* unit, double scale = 1.0,
-                 const std::optional<double>& length = std::nullopt) {
-  char buf[160];
-  if (!value) {
-    std::snprintf(buf, sizeof(buf), "  %-28s %12s\n", label, "not reached");
-  } else if (length) {
-    std::snprintf(buf, sizeof(buf), "  %-28s %12.2f %-5s (%.3f L)\n", label, *value * scale, unit, *value / *length);
-  } else {
-    std::snprintf(buf, sizeof(buf), "  %-28s %12.3f %s\n", label, *value * scale, unit);
-  }
-  return buf;
-}
-
-std::string Criteria(const std::vector<CriterionCheck>& checks) {
-  std::string out;
-  for (const auto& c : checks) {
-    char buf[200];
-    if (c.evaluated) {
-      std::snprintf(buf, sizeof(buf), "  IMO %-24s %12.3f <= %.3f %s: %s (margin %.3f)\n", c.key.c_str(), c.value,
-                    c.limit, c.unit.c_str(), c.pass ? "pass" : "FAIL", c.margin);
-    } else {
-      std::snprintf(buf, sizeof(buf), "  IMO %-24s not assessable (value not reached)\n", c.key.c_str());
-    }
-    out += buf;
-  }
-  return out;
-}
-
-// The rudder-to-midship order of a pull-out: from the run's recorded executes, else the first
-// time after the turn when the rudder is back within 0.5 deg of midship.
-double ReleaseTime(const Trajectory& run, const ManoeuvreSpec& spec) {
-  const std::vector<std::string> executes = Split(run.Comment("execute_times_s"), ' ');
-  double t = 0.0;
-  if (executes.size() >= 2 && ParseDouble(executes[1], &t)) return t;
-  if (!run.Has(Channel::kDelta)) throw InputError("pull-out: the record has no rudder channel to find the release");
-  const auto& d = run[Channel::kDelta];
-  bool turned = false;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    if (std::abs(d[i]) > 0.5 * DegToRad(spec.rudder_deg)) turned = true;
-    if (turned && std::abs(d[i]) < DegToRad(0.5)) return run.t[i];
-  }
-  throw InputError("pull-out: the rudder never returns to midship in the record");
-}
-
-}  // namespace
-
-Json CharacteristicsFor(const Trajectory& run, const ManoeuvreSpec& spec, double length, double approach_speed,
-                        std::string* text) {
-  text->clear();
-  switch (spec.type) {
-    case ManoeuvreType::kTurn: {
-      TurningInput in;
-      in.side = spec.side;
-      in.length = length;
-      in.approach_speed = approach_speed;
-      in.rudder_deg = spec.rudder_deg;
-      TurningCharacteristics c;
-      ComputeTurning(run, in, TurningOptions(), &c);
-      const std::optional<double> L = length;
-      *text += Line("advance", c.advance, "m", 1.0, L) + Line("transfer", c.transfer, "m", 1.0, L) +
-               Line("tactical diameter", c.tactical_diameter, "m", 1.0, L) + Line("T90", c.t90, "s") +
-               Line("T180", c.t180, "s") + Line("steady turning diameter", c.steady_turning_diameter, "m", 1.0, L) +
-               Line("steady speed ratio", c.steady_speed_ratio, "") +
-               Line("steady drift angle", c.steady_drift, "deg", kRadToDeg) +
-               Line("max advance", c.max_advance, "m", 1.0, L) + Line("max transfer", c.max_transfer, "m", 1.0, L) +
-               Criteria(c.imo);
-      for (const auto& n : c.notes) *text += "  note: " + n + "\n";
-      return TurningToJson(c);
-    }
-    case ManoeuvreType::kZigzag: {
-      ZigzagInput in;
-      in.side = spec.side;
-      in.rudder_deg = spec.rudder_deg;
-      in.check_heading_deg = spec.check_deg;
-      in.length = length;
-      in.approach_speed = approach_speed;
-      ZigzagCharacteristics c;
-      ComputeZigzag(run, in, ZigzagOptions(), &c);
-      for (std::size_t k = 0; k < c.overshoots.size(); ++k) {
-        const std::string label = "overshoot " + std::to_string(k + 1);
-        *text += Line(label.c_str(), c.overshoots[k], "deg", kRadToDeg);
-      }
-      for (std::size_t k = 1; k < c.execute_times.size(); ++k) {
-        const std::string label = "execute " + std::to_string(k + 1) + " time";
-        *text += Line(label.c_str(), c.execute_times[k], "s");
-      }
-      *text += Line("initial turning time", c.initial_turning_time, "s") + Line("period", c.period, "s") +
-               Line("initial turning distance", c.initial_turning_distance, "m", 1.0, std::optional<double>(length)) +
-               Criteria(c.imo);
-      for (const auto& n : c.notes) *text += "  note: " + n + "\n";
-      return ZigzagToJson(c);
-    }
-    case ManoeuvreType::kPullout: {
-      PullOutInput in;
-      in.release_time = ReleaseTime(run, spec);
-      PullOutCharacteristics c;
-      ComputePullOut(run, in, PullOutOptions(), &c);
-      *text += Line("release time", c.release_time, "s") +
-               Line("yaw rate at release", c.initial_yaw_rate, "deg/s", kRadToDeg) +
-               Line("residual yaw rate", c.residual_yaw_rate, "deg/s", kRadToDeg) +
-               Line("decay time constant", c.time_constant, "s");
-      for (const auto& n : c.notes) *text += "  note: " + n + "\n";
-      return PullOutToJson(c);
-    }
-    case ManoeuvreType::kSpiral: {
-      // Steady yaw rate at the end of each rudder step (the r-delta curve of the direct spiral).
-      if (!run.Has(Channel::kR)) throw InputError("spiral: the record has no yaw rate channel");
-      Json steps = Json::Array();
-      *text += "  step  rudder_deg   r_degps   r'\n";
-      for (std::size_t k = 0; k < spec.spiral_steps_deg.size(); ++k) {
-        const double t_end = (static_cast<double>(k) + 1.0) * spec.spiral_hold_s - 1e-6;
-        if (t_end > run.t.back() + 1e-6) break;
-        const double r = InterpolateLinear(run.t, run[Channel::kR], t_end);
-        const double u = run.Has(Channel::kU) ? InterpolateLinear(run.t, run[Channel::kU], t_end) : approach_speed;
-        const double v = run.Has(Channel::kV) ? InterpolateLinear(run.t, run[Channel::kV], t_end) : 0.0;
-        const double r_prime = r * length / std::hypot(u, v);
-        steps.Push(Json::Object()
-                       .Set("rudder_deg", spec.spiral_steps_deg[k])
-                       .Set("r_degps", RadToDeg(r))
-                       .Set("r_prime", r_prime));
-        char buf[120];
-        std::snprintf(buf, sizeof(buf), "  %4zu  %10.2f  %8.4f  %8.4f\n", k + 1, spec.spiral_steps_deg[k], RadToDeg(r),
-                      r_prime);
-        *text += buf;
-      }
-      return Json::Object().Set("hold_s", spec.spiral_hold_s).Set("steps", steps);
-    }
-    case ManoeuvreType::kRudderTable: {
-      Json j = Json::Object();
-      j.Set("duration_s", run.t.back() - run.t.front());
-      if (run.Has(Channel::kPsi)) j.Set("final_heading_change_deg", RadToDeg(run[Channel::kPsi].back() - run[Channel::kPsi].front()));
-      *text += "  rudder table: no standard characteristics; see the run CSV\n";
-      return j;
-    }
-  }
-  return Json::Object();
-}
 
 void RegisterCharacteristics(CLI::App* app, CharacteristicsArgs* args) {
   CLI::App* cmd = app->add_subcommand("characteristics",
@@ -194,7 +51,7 @@ int RunCharacteristics(const CharacteristicsArgs& args) {
   }
   if (speed <= 0) throw InputError(args.trial + ": give --speed or --ship (U0 is needed for the IMO criteria)");
   std::string text;
-  Json summary = CharacteristicsFor(trial, spec, length, speed, &text);
+  Json summary = ComputeCharacteristics(trial, spec, length, speed, &text);
   summary.Set("trial", args.trial).Set("manoeuvre", spec.text).Set("L_m", length).Set("U0_mps", speed);
   if (!args.summary.empty()) WriteFileAtomically(args.summary, summary.Dump());
   std::printf("%s: %s (L = %.2f m, U0 = %.4f m/s)\n%s", args.trial.c_str(), spec.Describe().c_str(), length, speed,

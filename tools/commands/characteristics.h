@@ -1,6 +1,4 @@
-// `shipfit characteristics`, and the glue shared by every command that reports manoeuvre
-// characteristics: a manoeuvre spec + a trajectory (simulated or measured) -> the JSON of
-// docs/characteristics.md and a readable text block. One code path for runs and trials.
+// `shipfit characteristics`: the characteristics and IMO criteria of a measured trial.
 #ifndef SHIPFIT_TOOLS_COMMANDS_CHARACTERISTICS_H_
 #define SHIPFIT_TOOLS_COMMANDS_CHARACTERISTICS_H_
 
@@ -8,15 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "shipfit/core/json.h"
-#include "shipfit/manoeuvres/manoeuvre.h"
-#include "shipfit/trials/trajectory.h"
 
 namespace shipfit::tools {
-
-// @throws InputError when the trajectory does not fit the manoeuvre (missing heading, wrong side).
-Json CharacteristicsFor(const Trajectory& run, const ManoeuvreSpec& spec, double length, double approach_speed,
-                        std::string* text);
 
 struct CharacteristicsArgs {
   std::string trial;

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <ctime>
 
-#include "commands/characteristics.h"
+#include "shipfit/analysis/manoeuvre_characteristics.h"
 #include "commands/common.h"
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/angles.h"
@@ -320,9 +320,9 @@ int RunFit(const FitArgs& args) {
         const ManoeuvreSpec spec = ManoeuvreSpec::Parse(spec_text);
         std::string ignored;
         t.Set("manoeuvre", spec_text);
-        t.Set("characteristics_measured", CharacteristicsFor(trials[k].data, spec, model.length(),
+        t.Set("characteristics_measured", ComputeCharacteristics(trials[k].data, spec, model.length(),
                                                              tr.initial_state[0], &ignored));
-        t.Set("characteristics_resimulated", CharacteristicsFor(tr.resimulated, spec, model.length(),
+        t.Set("characteristics_resimulated", ComputeCharacteristics(tr.resimulated, spec, model.length(),
                                                                 tr.initial_state[0], &ignored));
       } catch (const InputError& e) {
         t.Set("characteristics_note", e.what());

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "commands/characteristics.h"
+#include "shipfit/analysis/manoeuvre_characteristics.h"
 #include "commands/common.h"
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/error.h"
@@ -89,7 +89,7 @@ int RunSimulate(const SimulateArgs& args) {
   if (!status.message.empty()) run.comments.push_back("note: " + status.message);
 
   std::string report;
-  Json summary = CharacteristicsFor(run, manoeuvre, model.length(), u0, &report);
+  Json summary = ComputeCharacteristics(run, manoeuvre, model.length(), u0, &report);
   summary.Set("ship", ship.id).Set("set", set.name).Set("manoeuvre", manoeuvre.text).Set("U0_mps", u0);
   summary.Set("integrator", args.integrator).Set("steps", static_cast<double>(status.statistics.steps));
   summary.Set("status", status.reason == SimulationStatus::kManoeuvreComplete ? "complete" : "end_time");
