@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 
 #include "shipfit/analysis/manoeuvre_characteristics.h"
 #include "commands/common.h"
@@ -14,6 +15,39 @@
 #include "shipfit/version.h"
 
 namespace shipfit::tools {
+
+namespace {
+
+// Adds Gaussian measurement noise (sigmas in the CSV's units) to a run: a synthetic trial.
+void AddNoise(const std::string& spec, unsigned seed, Trajectory* run) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::array<double, kNumChannels> sigma{};
+  for (const std::string& item : Split(spec, ',')) {
+    const auto eq = item.find('=');
+    double value = 0.0;
+    if (eq == std::string::npos || !ParseDouble(item.substr(eq + 1), &value) || value < 0) {
+      throw InputError("--noise: '" + item + "' is not CHANNEL=SIGMA");
+    }
+    const std::string name = Trim(item.substr(0, eq));
+    bool known = false;
+    for (const auto& info : ChannelTable()) {
+      const std::string column = info.column;
+      if (column.substr(0, column.find('_')) == name) {
+        sigma[static_cast<int>(info.channel)] = value * info.to_si;
+        known = true;
+      }
+    }
+    if (!known) throw InputError("--noise: unknown channel '" + name + "' (x, y, psi, u, v, r or delta)");
+  }
+  for (const auto& info : ChannelTable()) {
+    const int c = static_cast<int>(info.channel);
+    for (double& v : run->data[c]) v += sigma[c] * normal(rng);
+  }
+  run->extra.clear();
+}
+
+}  // namespace
 
 void RegisterSimulate(CLI::App* app, SimulateArgs* args) {
   CLI::App* cmd = app->add_subcommand("simulate", "Simulate a manoeuvre of a ship from the coefficient database");
@@ -35,6 +69,10 @@ void RegisterSimulate(CLI::App* app, SimulateArgs* args) {
   cmd->add_option("--out", args->out, "Run CSV to write (t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,delta_deg,...)")
       ->required();
   cmd->add_option("--summary", args->summary, "Characteristics JSON to write");
+  cmd->add_option("--noise", args->noise,
+                  "Write a synthetic trial: Gaussian noise of these sigmas, e.g. x=1,y=1,psi=0.1,u=0.02,v=0.02,r=0.01,"
+                  "delta=0.1 (m, deg, m/s, deg/s); the extra columns are left out");
+  cmd->add_option("--seed", args->seed, "Random seed of --noise");
   cmd->footer(
       "Example:\n  shipfit simulate --ship coefficients/mariner.xml --manoeuvre turn:35 --out turn35.csv "
       "--summary turn35.json\n  shipfit simulate --ship coefficients/mariner.xml#mariner --set chislett1965-linear "
@@ -87,9 +125,14 @@ int RunSimulate(const SimulateArgs& args) {
       "command: " + CommandLine(),
   };
   if (!status.message.empty()) run.comments.push_back("note: " + status.message);
-
   std::string report;
   Json summary = ComputeCharacteristics(run, manoeuvre, model.length(), u0, &report);
+  if (!args.noise.empty()) {
+    AddNoise(args.noise, args.seed, &run);
+    run.comments.push_back("SYNTHETIC TRIAL: simulated by shipfit, noise " + args.noise + ", seed " +
+                           std::to_string(args.seed));
+  }
+
   summary.Set("ship", ship.id).Set("set", set.name).Set("manoeuvre", manoeuvre.text).Set("U0_mps", u0);
   summary.Set("integrator", args.integrator).Set("steps", static_cast<double>(status.statistics.steps));
   summary.Set("status", status.reason == SimulationStatus::kManoeuvreComplete ? "complete" : "end_time");
