@@ -17,6 +17,7 @@ include(ShipfitFunctions)
 
 option(BUILD_TESTING "Build the unit tests" ON)
 option(SHIPFIT_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
+set(SHIPFIT_EXCLUDE_MODULES "" CACHE STRING "Modules to leave out of a development build (;-list)")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)

@@ -4,7 +4,7 @@
 #   core <- trials <- characteristics;  core <- verification
 foreach(module core coefficients trials integrators models characteristics verification manoeuvres
                identification estimation analysis plotting)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST SHIPFIT_EXCLUDE_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()

@@ -7,7 +7,7 @@ target_compile_definitions(shipfit_test_utilities PRIVATE
 
 foreach(module core coefficients trials integrators models characteristics verification manoeuvres
                identification estimation analysis plotting tools)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST SHIPFIT_EXCLUDE_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()

@@ -487,6 +487,12 @@ bool Identify(const AbkowitzModel& model, const std::vector<Trial>& trials, cons
     so.gradient_tolerance = 1e-12;
     so.parameter_tolerance = 1e-10;
     so.logging_type = ceres::SILENT;
+    if (options.check_gradients) {
+      so.check_gradients = true;
+      // Central differences of a rollout; entries near 1e-8 carry ~1e-4 relative noise.
+      so.gradient_check_relative_precision = 1e-3;
+      so.gradient_check_numeric_derivative_relative_step_size = 1e-7;
+    }
     so.minimizer_progress_to_stdout = false;
     ProgressPrinter printer(options.verbose, options.cancel, multiple ? "multiple" : "single");
     so.callbacks.push_back(&printer);

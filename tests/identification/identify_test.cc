@@ -76,3 +76,170 @@ TEST(Identify, RecoversPerturbedMarinerFromNoisyTrials) {
 
 }  // namespace
 }  // namespace shipfit
+
+namespace shipfit {
+namespace {
+
+// Every cost function (segments with and without continuity, initial-state anchors, priors) is
+// checked by Ceres' GradientChecker at every evaluation of these fits.
+TEST(Identify, CostFunctionsPassGradientChecks) {
+  Mariner m;
+  std::vector<double> truth = m.model.parameters();
+  truth[static_cast<std::size_t>(m.model.IndexOf("Nr"))] *= 0.9;
+  const std::vector<Trial> trials = {SyntheticTrial(m.model, truth, "zigzag:20/20", 120, kNoise, 3)};
+  for (ShootingType shooting : {ShootingType::kSingle, ShootingType::kMultiple}) {
+    FitConfig config;
+    config.free = {"Yv", "Nr", "Nd"};
+    config.priors["Yv"] = Prior{m.model.parameters()[static_cast<std::size_t>(m.model.IndexOf("Yv"))], 1e-3};
+    IdentificationOptions options;
+    options.verbose = false;
+    options.shooting = shooting;
+    options.segment_length = 40.0;
+    options.check_gradients = true;
+    options.max_iterations = 5;
+    std::vector<double> p = m.model.parameters();
+    IdentificationSummary summary;
+    Identify(m.model, trials, config, options, &p, &summary);
+    EXPECT_NE(summary.termination, "FAILURE") << summary.message.substr(0, 3000);
+    EXPECT_TRUE(summary.usable) << summary.message;
+  }
+}
+
+// The common sea-trial case: DGPS positions and compass heading only.
+TEST(Identify, FitsFromPositionsAndHeadingOnly) {
+  Mariner m;
+  std::vector<double> truth = m.model.parameters();
+  const std::vector<std::string> free = {"Yv", "Nv", "Nr", "Nd"};
+  const double changes[] = {1.08, 1.1, 0.93, 0.95};
+  for (std::size_t k = 0; k < free.size(); ++k) truth[static_cast<std::size_t>(m.model.IndexOf(free[k]))] *= changes[k];
+  const std::vector<Channel> gps = {Channel::kX, Channel::kY, Channel::kPsi};
+  std::vector<Trial> trials = {SyntheticTrial(m.model, truth, "turn:35", 500, kNoise, 4, gps),
+                               SyntheticTrial(m.model, truth, "zigzag:20/20", 400, kNoise, 5, gps)};
+  ASSERT_FALSE(trials[0].data.Has(Channel::kU));
+  FitConfig config;
+  config.free = free;
+  IdentificationOptions options;
+  options.verbose = false;
+  std::vector<double> p = m.model.parameters();
+  IdentificationSummary summary;
+  ASSERT_TRUE(Identify(m.model, trials, config, options, &p, &summary)) << summary.BriefReport();
+  for (const auto& e : summary.coefficients) {
+    const double t = truth[static_cast<std::size_t>(e.index)];
+    EXPECT_LT(std::abs(e.value - t), 4.0 * e.std_error) << e.name;
+    EXPECT_LT(std::abs(e.value - t), 0.03 * std::abs(t)) << e.name;
+  }
+  // The estimated initial surge speed absorbs the unmeasured start.
+  EXPECT_NEAR(summary.trials[0].initial_state[0], 7.7175, 0.05);
+}
+
+TEST(Identify, HeldOutManoeuvreIsPredicted) {
+  Mariner m;
+  std::vector<double> truth = m.model.parameters();
+  const double changes[] = {1.10, 0.90, 1.12, 0.92, 1.08, 0.95, 1.15, 0.88};
+  for (std::size_t k = 0; k < kEight.size(); ++k) truth[static_cast<std::size_t>(m.model.IndexOf(kEight[k]))] *= changes[k];
+  std::vector<Trial> trials = {SyntheticTrial(m.model, truth, "turn:35", 600, kNoise, 6),
+                               SyntheticTrial(m.model, truth, "zigzag:20/20", 600, kNoise, 7)};
+  FitConfig config;
+  config.free = kEight;
+  IdentificationOptions options;
+  options.verbose = false;
+  std::vector<double> p = m.model.parameters();
+  IdentificationSummary summary;
+  ASSERT_TRUE(Identify(m.model, trials, config, options, &p, &summary));
+  // Held out: a 10/10 zigzag, compared noise-free with the truth.
+  SimulationConfig sim;
+  sim.integrator.tolerance = 1e-9;
+  Trajectory fitted_run, true_run;
+  ASSERT_TRUE(Simulate(m.model, ManoeuvreSpec::Parse("zigzag:10/10"), sim, &fitted_run, &p).ok());
+  ASSERT_TRUE(Simulate(m.model, ManoeuvreSpec::Parse("zigzag:10/10"), sim, &true_run, &truth).ok());
+  const std::size_t n = std::min(fitted_run.size(), true_run.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    worst = std::max(worst, std::abs(fitted_run[Channel::kPsi][i] - true_run[Channel::kPsi][i]));
+  }
+  EXPECT_LT(RadToDeg(worst), 0.3);
+}
+
+// A course-unstable ship (stability criterion C < 0) from a poor start: single shooting diverges
+// or stalls; multiple shooting converges to the truth.
+TEST(Identify, MultipleShootingFitsACourseUnstableShipWhereSingleShootingFails) {
+  Mariner m;
+  std::vector<double> truth = m.model.parameters();
+  truth[static_cast<std::size_t>(m.model.IndexOf("Nv"))] *= 2.0;  // C = Yv Nr - Nv Yr < 0: unstable
+  truth[static_cast<std::size_t>(m.model.IndexOf("Nr"))] *= 0.7;
+  std::vector<Trial> trials = {SyntheticTrial(m.model, truth, "zigzag:5/5", 900, kNoise, 8),
+                               SyntheticTrial(m.model, truth, "zigzag:-10/10", 900, kNoise, 9)};
+  FitConfig config;
+  config.free = {"Yv", "Yr", "Nv", "Nr", "Yd", "Nd"};
+  // The start: the published, course-STABLE Mariner, as a user with a sister ship's set would have.
+  const std::vector<double> start = m.model.parameters();
+  IdentificationOptions single;
+  single.verbose = false;
+  single.shooting = ShootingType::kSingle;
+  std::vector<double> p_single = start;
+  IdentificationSummary s_single;
+  bool single_ok = false;
+  try {
+    single_ok = Identify(m.model, trials, config, single, &p_single, &s_single);
+  } catch (const InputError&) {
+    single_ok = false;  // the start does not even simulate the record
+  }
+  double single_error = 0.0;
+  for (const auto& name : config.free) {
+    const auto i = static_cast<std::size_t>(m.model.IndexOf(name));
+    single_error = std::max(single_error, std::abs(p_single[i] - truth[i]) / std::abs(truth[i]));
+  }
+  EXPECT_TRUE(!single_ok || single_error > 0.05) << "single shooting unexpectedly recovered the truth: "
+                                                  << s_single.BriefReport();
+
+  IdentificationOptions multiple;
+  multiple.verbose = false;
+  multiple.shooting = ShootingType::kAuto;  // multiple shooting, then the single-shooting polish
+  multiple.segment_length = 30.0;
+  std::vector<double> p = start;
+  IdentificationSummary summary;
+  ASSERT_TRUE(Identify(m.model, trials, config, multiple, &p, &summary)) << summary.BriefReport();
+  for (const auto& e : summary.coefficients) {
+    const double t = truth[static_cast<std::size_t>(e.index)];
+    EXPECT_LT(std::abs(e.value - t), 4.0 * e.std_error) << e.name << " " << e.value << " vs " << t;
+  }
+}
+
+TEST(Identify, BadConfigurationsAreRejected) {
+  Mariner m;
+  const std::vector<Trial> trials = {SyntheticTrial(m.model, m.model.parameters(), "turn:35", 60, kNoise, 10)};
+  IdentificationOptions options;
+  options.verbose = false;
+  auto fails = [&](FitConfig config, const std::string& expected) {
+    std::vector<double> p = m.model.parameters();
+    IdentificationSummary summary;
+    try {
+      Identify(m.model, trials, config, options, &p, &summary);
+      ADD_FAILURE() << "no error, expected " << expected;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  FitConfig unknown;
+  unknown.free = {"Yv", "Nxyz"};
+  fails(unknown, "Nxyz");
+  FitConfig bounds;
+  bounds.free = {"Yv"};
+  bounds.bounds["Yv"] = {0.0, -1.0};
+  fails(bounds, "lower bound");
+  FitConfig too_many;
+  for (const auto& name : m.model.names()) too_many.free.push_back(name);
+  Trajectory tiny = trials[0].data;
+  std::vector<Trial> short_trials = {trials[0]};
+  short_trials[0].data.t.resize(3);
+  for (auto& c : short_trials[0].data.data) if (!c.empty()) c.resize(3);
+  std::vector<double> p = m.model.parameters();
+  IdentificationSummary summary;
+  EXPECT_THROW(Identify(m.model, short_trials, too_many, options, &p, &summary), InputError);
+  Trajectory no_rudder = trials[0].data;
+  no_rudder[Channel::kDelta].clear();
+  EXPECT_THROW(PrepareTrial("no_rudder.csv", no_rudder), InputError);
+}
+
+}  // namespace
+}  // namespace shipfit

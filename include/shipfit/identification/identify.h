@@ -74,6 +74,9 @@ struct IdentificationOptions {
   int threads = 1;
   bool verbose = true;            // one line per iteration on stderr
   std::function<bool()> cancel;   // return true to stop the solve (GUI)
+  // Tests: Ceres checks every cost function's Jacobian against numeric differences at every
+  // evaluation (GradientChecker); a mismatch ends the solve with FAILURE.
+  bool check_gradients = false;
 
   bool IsValid(std::string* why) const;
 };

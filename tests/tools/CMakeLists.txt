@@ -1,0 +1,2 @@
+shipfit_add_test(cli_test SOURCES cli_test.cc DEPS shipfit::coefficients shipfit::trials)
+add_dependencies(cli_test shipfit)
