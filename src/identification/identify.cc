@@ -98,6 +98,7 @@ constexpr Channel kStateChannel[kFitStates] = {Channel::kU, Channel::kV, Channel
 struct FreeMap {
   std::vector<int> index;     // into the model parameters
   std::vector<double> scale;  // p = scale * theta
+  std::vector<unsigned char> mask;  // per model parameter: 1 when free
 };
 
 struct SegmentSpec {
@@ -139,8 +140,8 @@ class SegmentResidual {
     const T* first = has_first_ ? blocks[b++] : node;
     const T* next = seg_.continuity ? blocks[b++] : nullptr;
     std::vector<T> p(base_->size());
-    for (std::size_t i = 0; i < base_->size(); ++i) p[i] = T((*base_)[i]);
     for (int j = 0; j < nfree; ++j) p[static_cast<std::size_t>(free_->index[static_cast<std::size_t>(j)])] = free_->scale[static_cast<std::size_t>(j)] * theta[j];
+    const internal::FitCoefficients<T> coefficients{p.data(), base_->data(), free_->mask.data()};
     T x[kFitStates];
     for (int s = 0; s < kFitStates; ++s) x[s] = node[s];
     const T approach_speed = first[0];
@@ -152,7 +153,7 @@ class SegmentResidual {
         }
       }
       if (i == seg_.i1) break;
-      if (!internal::AdvanceSample(*model_, p.data(), *samples_, i, approach_speed, x)) {
+      if (!internal::AdvanceSample(*model_, coefficients, *samples_, i, approach_speed, x)) {
         rejected_->fetch_add(1);
         return false;
       }
@@ -277,7 +278,8 @@ bool Resimulate(const AbkowitzModel& model, const std::vector<double>& p, const 
   std::array<double, kFitStates> x = x0;
   states->assign(1, x);
   for (std::size_t i = 0; i + 1 < s.t.size(); ++i) {
-    if (!internal::AdvanceSample(model, p.data(), s, static_cast<int>(i), x0[0], x.data())) return false;
+    const internal::FitCoefficients<double> coefficients{p.data()};
+    if (!internal::AdvanceSample(model, coefficients, s, static_cast<int>(i), x0[0], x.data())) return false;
     states->push_back(x);
   }
   return true;
@@ -322,6 +324,7 @@ bool Identify(const AbkowitzModel& model, const std::vector<Trial>& trials, cons
 
   // ---- free coefficients, scales, priors, bounds -------------------------------------------
   FreeMap free;
+  free.mask.assign(parameters->size(), 0);
   for (const std::string& name : config.free) {
     const int idx = model.IndexOf(name);
     if (idx < 0) throw InputError("free coefficient '" + name + "' is not in the set");
@@ -329,6 +332,7 @@ bool Identify(const AbkowitzModel& model, const std::vector<Trial>& trials, cons
       throw InputError("free coefficient '" + name + "' is given twice");
     }
     free.index.push_back(idx);
+    free.mask[static_cast<std::size_t>(idx)] = 1;
     const double start = (*parameters)[static_cast<std::size_t>(idx)];
     // Typical prime magnitude when the start is zero.
     free.scale.push_back(std::abs(start) > 1e-12 ? std::abs(start) : 1e-4);

@@ -24,12 +24,23 @@ struct TrialSamples {
   std::vector<int> substeps;  // RK4 steps in [t_i, t_i+1]
 };
 
+// The coefficients: p (scalar T) where free_mask[i] != 0, else the plain p_fixed[i]; a null mask
+// means all of p.
 template <typename T>
-void FitRhs(const AbkowitzModel& model, const T* p, const T* x, double delta, const T& approach_speed, T* f) {
+struct FitCoefficients {
+  const T* p;
+  const double* p_fixed = nullptr;
+  const unsigned char* free_mask = nullptr;
+};
+
+template <typename T>
+void FitRhs(const AbkowitzModel& model, const FitCoefficients<T>& coefficients, const T* x, double delta, const T& approach_speed,
+            T* f) {
   using std::cos;
   using std::sin;
   T accel[3];
-  model.Accelerations(p, x[0], x[1], x[2], T(delta), approach_speed, accel, static_cast<ModelOutputs<T>*>(nullptr));
+  model.AccelerationsMasked(coefficients.p, coefficients.p_fixed, coefficients.free_mask, x[0], x[1], x[2], T(delta), approach_speed, accel,
+                            static_cast<ModelOutputs<T>*>(nullptr));
   const T c = cos(x[5]);
   const T s = sin(x[5]);
   f[0] = accel[0];
@@ -43,8 +54,8 @@ void FitRhs(const AbkowitzModel& model, const T* p, const T* x, double delta, co
 // Advances x from sample i to sample i + 1. Returns false when the state stops being finite or
 // plausible (speed through zero, spurious spin): a diverged simulation.
 template <typename T>
-bool AdvanceSample(const AbkowitzModel& model, const T* p, const TrialSamples& trial, int i, const T& approach_speed,
-                   T* x) {
+bool AdvanceSample(const AbkowitzModel& model, const FitCoefficients<T>& p, const TrialSamples& trial, int i,
+                   const T& approach_speed, T* x) {
   const double t0 = trial.t[static_cast<std::size_t>(i)];
   const double t1 = trial.t[static_cast<std::size_t>(i) + 1];
   const double d0 = trial.delta[static_cast<std::size_t>(i)];

@@ -81,12 +81,32 @@ AbkowitzModel AbkowitzModel::Build(const Ship& ship, const CoefficientSet& set, 
       case AccelerationTerm::kNone: break;
     }
     const int max_power = std::max({c.term.pu, c.term.pv, c.term.pr, c.term.pd});
-    if (max_power > 8) {
+    if (max_power > kMaxPower) {
       throw InputError(where + ": coefficient " + c.name + " has a power above 8, which shipfit does not support");
     }
     model.max_power_ = std::max(model.max_power_, max_power);
-    model.terms_.push_back(TermEntry{index, static_cast<int>(c.term.equation), c.term.pu, c.term.pv, c.term.pr,
-                                     c.term.pd});
+    TermEntry entry{index, static_cast<int>(c.term.equation), -1};
+    if (c.term.Degree() > 0) {
+      for (std::size_t k = 0; k < model.monomials_.size(); ++k) {
+        const Monomial& m = model.monomials_[k];
+        if (m.pu == c.term.pu && m.pv == c.term.pv && m.pr == c.term.pr && m.pd == c.term.pd) {
+          entry.monomial = static_cast<int>(k);
+        }
+      }
+      if (entry.monomial < 0) {
+        if (static_cast<int>(model.monomials_.size()) >= kMaxMonomials) {
+          throw InputError(where + ": more than " + std::to_string(kMaxMonomials) + " distinct monomials");
+        }
+        Monomial m{c.term.pu, c.term.pv, c.term.pr, c.term.pd, 0, {0, 0, 0, 0}};
+        const int powers[4] = {c.term.pu, c.term.pv, c.term.pr, c.term.pd};
+        for (int var = 0; var < 4; ++var) {
+          if (powers[var] > 0) m.factor[m.num_factors++] = var * (kMaxPower + 1) + powers[var];
+        }
+        entry.monomial = static_cast<int>(model.monomials_.size());
+        model.monomials_.push_back(m);
+      }
+    }
+    model.terms_.push_back(entry);
   }
   // The mass matrix must be positive definite for the equations to be solvable.
   const double m11 = model.m_ - (model.idx_xudot_ >= 0 ? model.parameters_[model.idx_xudot_] : 0.0);

@@ -64,7 +64,8 @@ struct ChannelSigmas {
 struct IdentificationOptions {
   ShootingType shooting = ShootingType::kAuto;  // kAuto: multiple shooting, then a single-shooting polish
   double segment_length = 60.0;   // [s], multiple shooting
-  double max_step = 0.25;         // [s] largest RK4 step; substeps per sample interval follow
+  double max_step = 0.5;          // [s] largest RK4 step; substeps per sample interval follow
+                                  // (global error ~ (h/T2)^4: 2e-5 relative for the Mariner)
   ChannelSigmas sigmas;
   double continuity_factor = 1.0; // continuity sigma = factor * measurement sigma of each state
   double initial_state_factor = 1.0;  // initial-state prior sigma = factor * measurement sigma

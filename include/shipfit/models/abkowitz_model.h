@@ -52,10 +52,20 @@ struct ModelOutputs {
 
 class AbkowitzModel {
  public:
+  static constexpr int kMaxPower = 8;
+  static constexpr int kMaxMonomials = 96;
+  // A distinct monomial of (u', v', r', delta), shared by every term that multiplies it (Yv and
+  // Nv share v'): a product of num_factors entries of the power table
+  // (variable * (kMaxPower + 1) + power), zero powers skipped (v'^2 r' = pw[v,2] * pw[r,1]).
+  struct Monomial {
+    int pu, pv, pr, pd;
+    int num_factors;
+    int factor[4];
+  };
   struct TermEntry {
     int parameter;  // index into p
     int equation;   // 0: X, 1: Y, 2: N
-    int pu, pv, pr, pd;
+    int monomial;   // index into monomials_, -1 for a constant term
   };
 
   // @throws InputError naming the ship, set and particular when something required is missing
@@ -89,7 +99,17 @@ class AbkowitzModel {
   // approach_speed is a scalar T so that identification can tie it to the estimated initial state.
   template <typename T, typename S>
   void Accelerations(const T* p, const T& u, const T& v, const T& r, const T& delta, const S& approach_speed,
-                     T accel[3], ModelOutputs<T>* outputs) const;
+                     T accel[3], ModelOutputs<T>* outputs) const {
+    AccelerationsMasked(p, static_cast<const double*>(nullptr), static_cast<const unsigned char*>(nullptr), u, v, r,
+                        delta, approach_speed, accel, outputs);
+  }
+
+  // The same, with the coefficients split: where free_mask[i] is 0 the plain value p_fixed[i] is
+  // used (a scalar times a Jet is much cheaper than a Jet times a Jet), elsewhere p[i].
+  template <typename T, typename S>
+  void AccelerationsMasked(const T* p, const double* p_fixed, const unsigned char* free_mask, const T& u, const T& v,
+                           const T& r, const T& delta, const S& approach_speed, T accel[3],
+                           ModelOutputs<T>* outputs) const;
 
   // Full simulation right-hand side with the rudder actuator driven by the commanded angle
   // delta_c [rad] (clipped to +-delta_max, first-order servo with rate limit).
@@ -106,6 +126,7 @@ class AbkowitzModel {
   std::vector<double> signs_;
   std::vector<std::string> names_;
   std::vector<TermEntry> terms_;
+  std::vector<Monomial> monomials_;
   int max_power_ = 1;
   int idx_xudot_ = -1, idx_yvdot_ = -1, idx_yrdot_ = -1, idx_nvdot_ = -1, idx_nrdot_ = -1;
   double length_ = 0, design_speed_ = 0, m_ = 0, iz_ = 0, xg_ = 0;
@@ -119,8 +140,9 @@ class AbkowitzModel {
 // ---- template implementation ------------------------------------------------------------------
 
 template <typename T, typename S>
-void AbkowitzModel::Accelerations(const T* p, const T& u, const T& v, const T& r, const T& delta,
-                                  const S& approach_speed, T accel[3], ModelOutputs<T>* outputs) const {
+void AbkowitzModel::AccelerationsMasked(const T* p, const double* p_fixed, const unsigned char* free_mask, const T& u,
+                                        const T& v, const T& r, const T& delta, const S& approach_speed, T accel[3],
+                                        ModelOutputs<T>* outputs) const {
   using std::atan2;
   using std::sqrt;
   const double L = length_;
@@ -130,7 +152,9 @@ void AbkowitzModel::Accelerations(const T* p, const T& u, const T& v, const T& r
   const T up = (u - approach_speed) * inv_U;
   const T vp = v * inv_U;
   const T rp = r * L * inv_U;
-  const T beta_r = atan2(-gamma_rudder_ * (v + x_rudder_ * r), u);
+  // The drift angle at the rudder is only evaluated when it is used (atan2 of a Jet is costly).
+  const bool need_beta_r = options_.drift_correction || outputs != nullptr;
+  const T beta_r = need_beta_r ? atan2(-gamma_rudder_ * (v + x_rudder_ * r), u) : T(0.0);
   const T delta_e = options_.drift_correction ? delta - beta_r : delta;
   if (outputs != nullptr) {
     outputs->speed = speed;
@@ -138,18 +162,33 @@ void AbkowitzModel::Accelerations(const T* p, const T& u, const T& v, const T& r
     outputs->drift_rudder = beta_r;
     outputs->effective_rudder = delta_e;
   }
-  constexpr int kMaxPower = 8;
-  std::array<T, kMaxPower + 1> pu, pv, pr, pd;
-  pu[0] = pv[0] = pr[0] = pd[0] = T(1.0);
-  for (int k = 1; k <= max_power_; ++k) {
-    pu[k] = pu[k - 1] * up;
-    pv[k] = pv[k - 1] * vp;
-    pr[k] = pr[k - 1] * rp;
-    pd[k] = pd[k - 1] * delta_e;
+  constexpr int kStride = kMaxPower + 1;
+  std::array<T, 4 * kStride> pw;
+  const T base[4] = {up, vp, rp, delta_e};
+  for (int var = 0; var < 4; ++var) {
+    pw[static_cast<std::size_t>(var * kStride)] = T(1.0);
+    pw[static_cast<std::size_t>(var * kStride + 1)] = base[var];
+    for (int k = 2; k <= max_power_; ++k) {
+      pw[static_cast<std::size_t>(var * kStride + k)] = pw[static_cast<std::size_t>(var * kStride + k - 1)] * base[var];
+    }
+  }
+  std::array<T, kMaxMonomials> mono;
+  for (std::size_t k = 0; k < monomials_.size(); ++k) {
+    const Monomial& m = monomials_[k];
+    mono[k] = pw[static_cast<std::size_t>(m.factor[0])];
+    for (int j = 1; j < m.num_factors; ++j) mono[k] *= pw[static_cast<std::size_t>(m.factor[j])];
   }
   T f[3] = {T(0.0), T(0.0), T(0.0)};
   for (const TermEntry& t : terms_) {
-    f[t.equation] += p[t.parameter] * (pu[t.pu] * pv[t.pv] * pr[t.pr] * pd[t.pd]);
+    const bool fixed = free_mask != nullptr && free_mask[t.parameter] == 0;
+    if (t.monomial < 0) {
+      if (fixed) f[t.equation] += p_fixed[t.parameter];
+      else f[t.equation] += p[t.parameter];
+    } else if (fixed) {
+      f[t.equation] += p_fixed[t.parameter] * mono[static_cast<std::size_t>(t.monomial)];
+    } else {
+      f[t.equation] += p[t.parameter] * mono[static_cast<std::size_t>(t.monomial)];
+    }
   }
   if (explicit_rigid_body_) {
     const T ut = u * inv_U;  // total surge speed in prime form
@@ -158,11 +197,16 @@ void AbkowitzModel::Accelerations(const T* p, const T& u, const T& v, const T& r
     f[2] -= m_ * xg_ * ut * rp;
   }
   const T zero(0.0);
-  const T xudot = idx_xudot_ >= 0 ? p[idx_xudot_] : zero;
-  const T yvdot = idx_yvdot_ >= 0 ? p[idx_yvdot_] : zero;
-  const T yrdot = idx_yrdot_ >= 0 ? p[idx_yrdot_] : zero;
-  const T nvdot = idx_nvdot_ >= 0 ? p[idx_nvdot_] : zero;
-  const T nrdot = idx_nrdot_ >= 0 ? p[idx_nrdot_] : zero;
+  auto coefficient = [&](int i) {
+    if (i < 0) return zero;
+    if (free_mask != nullptr && free_mask[i] == 0) return T(p_fixed[i]);
+    return p[i];
+  };
+  const T xudot = coefficient(idx_xudot_);
+  const T yvdot = coefficient(idx_yvdot_);
+  const T yrdot = coefficient(idx_yrdot_);
+  const T nvdot = coefficient(idx_nvdot_);
+  const T nrdot = coefficient(idx_nrdot_);
   const T m11 = m_ - xudot;
   const T m22 = m_ - yvdot;
   const T m23 = m_ * xg_ - yrdot;
