@@ -1,10 +1,21 @@
 // shipfit_bench: Google Benchmark timings of the hot paths (docs/performance.md).
 //   BM_MarinerTurn35: 700 s turning circle of the shipped Mariner, Dormand-Prince, rtol 1e-6,
 //                     no file output.
+//   BM_Uncertainty10kTurns: Monte Carlo of 10 000 Mariner turning circles (turn:35 until complete,
+//                     Dormand-Prince rtol 1e-6, sigma 5 % on every coefficient, 2 threads), with
+//                     the characteristics of every sample; target <= 3 s.
+#include <cstdlib>
+
 #include <benchmark/benchmark.h>
 
 #include "shipfit/coefficients/database.h"
 #include "shipfit/manoeuvres/simulate.h"
+#ifdef SHIPFIT_HAVE_identification
+#include "shipfit/identification/identify.h"
+#endif
+#ifdef SHIPFIT_HAVE_analysis
+#include "shipfit/analysis/uncertainty.h"
+#endif
 
 namespace shipfit {
 namespace {
@@ -32,6 +43,63 @@ void BM_MarinerTurn35(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(steps);
 }
 BENCHMARK(BM_MarinerTurn35)->Unit(benchmark::kMicrosecond);
+
+#ifdef SHIPFIT_HAVE_identification
+// 8 derivatives fitted to one 700 s noise-free 35 deg turn, starting 20 % off (single shooting,
+// RK4 at 0.25 s under Jets, Levenberg-Marquardt with DENSE_QR).
+void BM_FitMariner8(benchmark::State& state) {
+  const AbkowitzModel model = LoadMariner();
+  SimulationConfig config;
+  config.integrator.tolerance = 1e-10;
+  config.duration = 700.0;
+  config.extra_channels = false;
+  Trajectory run;
+  Simulate(model, ManoeuvreSpec::Parse("turn:35"), config, &run);
+  const std::vector<Trial> trials = {PrepareTrial("turn35", run)};
+  FitConfig fit;
+  fit.free = {"Yv", "Yr", "Nv", "Nr", "Yd", "Nd", "Yvvv", "Nvvr"};
+  IdentificationOptions options;
+  options.verbose = std::getenv("SHIPFIT_BENCH_VERBOSE") != nullptr;
+  options.shooting = ShootingType::kSingle;
+  std::vector<double> start = model.parameters();
+  for (const auto& name : fit.free) start[static_cast<std::size_t>(model.IndexOf(name))] *= 1.2;
+  int iterations = 0;
+  bool converged = false;
+  for (auto _ : state) {
+    std::vector<double> p = start;
+    IdentificationSummary summary;
+    converged = Identify(model, trials, fit, options, &p, &summary);
+    iterations = summary.iterations;
+  }
+  state.counters["iterations"] = iterations;
+  state.counters["converged"] = converged ? 1 : 0;
+}
+BENCHMARK(BM_FitMariner8)->Unit(benchmark::kMillisecond);
+#endif
+
+#ifdef SHIPFIT_HAVE_analysis
+void BM_Uncertainty10kTurns(benchmark::State& state) {
+  const AbkowitzModel model = LoadMariner();
+  const ManoeuvreSpec turn = ManoeuvreSpec::Parse("turn:35");
+  const CoefficientDistribution distribution = RelativeSigmaDistribution(model, 0.05, {});
+  UncertaintyOptions options;
+  options.samples = 10000;
+  options.seed = 1;
+  options.threads = 2;
+  options.simulation.integrator.type = IntegratorType::kDormandPrince;
+  options.simulation.integrator.tolerance = 1e-6;
+  options.simulation.duration = 0.0;  // until complete (540 deg)
+  UncertaintySummary summary;
+  for (auto _ : state) {
+    PropagateUncertainty(model, turn, distribution, options, &summary);
+    benchmark::DoNotOptimize(summary.metrics.data());
+  }
+  state.counters["samples"] = summary.samples;
+  state.counters["failed"] = summary.failed;
+  state.counters["metrics"] = static_cast<double>(summary.metrics.size());
+}
+BENCHMARK(BM_Uncertainty10kTurns)->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
 
 }  // namespace
 }  // namespace shipfit
