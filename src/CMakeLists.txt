@@ -8,3 +8,15 @@ foreach(module core coefficients trials integrators models characteristics verif
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# shipfit::shipfit: the whole library (every module built here), for find_package(shipfit) users.
+add_library(shipfit_shipfit INTERFACE)
+add_library(shipfit::shipfit ALIAS shipfit_shipfit)
+set_target_properties(shipfit_shipfit PROPERTIES EXPORT_NAME shipfit)
+foreach(module core coefficients trials integrators models characteristics verification manoeuvres
+               identification estimation analysis plotting)
+  if(TARGET shipfit_${module})
+    target_link_libraries(shipfit_shipfit INTERFACE shipfit::${module})
+  endif()
+endforeach()
+install(TARGETS shipfit_shipfit EXPORT shipfitTargets)

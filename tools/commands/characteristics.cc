@@ -43,16 +43,38 @@ int RunCharacteristics(const CharacteristicsArgs& args) {
     double l = 0;
     if (ParseDouble(trial.Comment("L_m"), &l)) length = l;
   }
-  if (length <= 0) throw InputError(args.trial + ": give --ship or --length (L is needed for the IMO criteria)");
+  // Without L the characteristics are still computed; the quantities relative to L and the IMO
+  // criteria are then left out (they need L), and the summary says so.
+  const bool length_known = length > 0;
+  if (!length_known) length = 1.0;
   if (speed <= 0) {
     double u = 0;
-    if (ParseDouble(trial.Comment("U0_mps"), &u)) speed = u;
-    else if (trial.Has(Channel::kU)) speed = trial[Channel::kU].front();
+    if (ParseDouble(trial.Comment("U0_mps"), &u)) {
+      speed = u;
+    } else if (trial.Has(Channel::kU)) {
+      speed = trial[Channel::kU].front();
+    } else if (trial.Has(Channel::kX) && trial.Has(Channel::kY) && trial.size() > 2) {
+      speed = std::hypot(trial[Channel::kX][2] - trial[Channel::kX][0], trial[Channel::kY][2] - trial[Channel::kY][0]) /
+              (trial.t[2] - trial.t[0]);
+    }
   }
-  if (speed <= 0) throw InputError(args.trial + ": give --speed or --ship (U0 is needed for the IMO criteria)");
+  if (!(speed > 0)) throw InputError(args.trial + ": give --speed or --ship (the approach speed U0 is unknown)");
   std::string text;
   Json summary = ComputeCharacteristics(trial, spec, length, speed, &text);
-  summary.Set("trial", args.trial).Set("manoeuvre", spec.text).Set("L_m", length).Set("U0_mps", speed);
+  if (!length_known) {
+    Json reduced = Json::Object();
+    for (const auto& [key, value] : summary.members()) {
+      const bool relative = key.size() > 2 && key.compare(key.size() - 2, 2, "_L") == 0;
+      if (!relative && key != "imo" && key != "length_m") reduced.Set(key, value);
+    }
+    reduced.Set("imo", Json::Object());
+    reduced.Set("note", "L unknown (no --ship, --length or '# L_m:' comment): lengths relative to L and the IMO "
+                        "criteria are not reported");
+    summary = reduced;
+    text = "  (L unknown: no IMO criteria)\n" + text;
+  }
+  summary.Set("trial", args.trial).Set("manoeuvre", spec.text).Set("U0_mps", speed);
+  if (length_known) summary.Set("L_m", length);
   if (!args.summary.empty()) WriteFileAtomically(args.summary, summary.Dump());
   std::printf("%s: %s (L = %.2f m, U0 = %.4f m/s)\n%s", args.trial.c_str(), spec.Describe().c_str(), length, speed,
               text.c_str());

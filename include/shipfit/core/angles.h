@@ -13,12 +13,12 @@ constexpr double kRadToDeg = 180.0 / kPi;
 inline double DegToRad(double deg) { return deg * kDegToRad; }
 inline double RadToDeg(double rad) { return rad * kRadToDeg; }
 
-// Wraps an angle to (-pi, pi] with a floor, so it works for Jets (Ceres pose_graph_2d pattern).
+// Wraps an angle to (-pi, pi] with a ceil, so it works for Jets (after Ceres' pose_graph_2d).
 template <typename T>
 inline T NormalizeAngle(const T& angle) {
-  using std::floor;
+  using std::ceil;
   const T two_pi(2.0 * kPi);
-  return angle - two_pi * floor((angle + T(kPi)) / two_pi);
+  return angle - two_pi * ceil((angle - T(kPi)) / two_pi);
 }
 
 }  // namespace shipfit

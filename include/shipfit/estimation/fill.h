@@ -1,0 +1,109 @@
+// Completing an incomplete derivative set from the ship's particulars (`shipfit fill`,
+// docs/filling.md). Only what is absent is estimated; every value already in the set or in the
+// particulars (published, fitted or estimated earlier) is kept as it is.
+//
+// Method `clarke1983` estimates
+//   - Yvdot, Yrdot, Nvdot, Nrdot, Yv, Yr, Nv, Nr from L, B, T, C_B by the regressions of
+//     Clarke, Gedling & Hine (1983) (clarke1983.h), source "clarke1983";
+//   - Yd, Nd from rudder_area, rudder_span and x_rudder (default -L/2) by a lift-slope estimate
+//     (rudder_lift.h), source "rudder lift-slope estimate (Helmbold)" or "(Prandtl)";
+//   - the particulars m_prime = 2 V / L^3 and Iz_prime = m' (k_zz / L)^2 (k_zz default 0.25 L).
+// Filled coefficients have provenance kEstimated and a value text of 6 significant digits.
+//
+// Conventions of the set being filled are respected:
+//   - a new set is linear, normalisation="approach", rigid_body="explicit",
+//     rudder_sign="starboard", and receives Clarke's pure hydrodynamic derivatives;
+//   - an existing `folded` set receives Yr = Y'r - m' and Nr = N'r - m' xG' (docs/model.md);
+//   - an existing rudder_sign="port" set receives -Y'delta, -N'delta.
+//
+//   Database db = ReadDatabase("coefficients/partial-example.xml");
+//   Ship& ship = db.FindShip("example-bare");
+//   FillOptions options;                       // clarke1983, fill everything absent
+//   FillSummary summary;
+//   FillShip(options, &ship, &summary);        // throws InputError before touching the ship
+//   std::puts(summary.FullReport().c_str());
+//   WriteDatabase(db, "filled.xml");
+//
+// Common mistakes: expecting `fill` to replace poor published values (it never overwrites; delete
+// them from the file first); filling a nonlinear set and simulating large manoeuvres with it (the
+// method gives only the linear terms and no surge derivatives, see docs/filling.md §5).
+#ifndef SHIPFIT_ESTIMATION_FILL_H_
+#define SHIPFIT_ESTIMATION_FILL_H_
+
+#include <string>
+#include <vector>
+
+#include "shipfit/coefficients/database.h"
+#include "shipfit/core/enum_table.h"
+#include "shipfit/estimation/rudder_lift.h"
+
+namespace shipfit {
+
+enum class FillMethod { kClarke1983 };
+
+inline constexpr EnumEntry<FillMethod> kFillMethodTable[] = {{FillMethod::kClarke1983, "clarke1983"}};
+
+// The name of the set created for a ship that has none (and no --set is given).
+inline constexpr char kDefaultEstimatedSetName[] = "clarke1983-estimated";
+
+struct FillOptions {
+  FillMethod method = FillMethod::kClarke1983;
+  // What to fill: coefficient names ("Yv", "Nd", ...) and particulars ("m_prime", "Iz_prime"),
+  // each one of FillableNames(method). Empty: everything the method can estimate. Names not
+  // listed stay absent when they are absent.
+  std::vector<std::string> only;
+  // The set to fill. Empty: the ship's first set, or a new set named kDefaultEstimatedSetName
+  // when the ship has none. A name the ship does not have creates a new set of that name.
+  std::string set_name;
+  // Lift-slope formula of the rudder estimate; Helmbold suits the low aspect ratios of rudders.
+  LiftSlopeFormula lift_slope = LiftSlopeFormula::kHelmbold;
+  // k_zz / L for Iz' when the ship has no k_zz particular: 0.25 is the value of the MSS toolbox
+  // (clarke83.m) for ordinary ships; use 0.27 for tankers. Must be in (0, 1).
+  double default_gyration_ratio = 0.25;
+
+  // True when the options are usable; otherwise false with the reason in *why (may be null).
+  bool IsValid(std::string* why) const;
+};
+
+// One value written by FillShip().
+struct FilledValue {
+  std::string name;         // "Yv", "m_prime", ...
+  bool particular = false;  // true: a particular of the ship; false: a coefficient of the set
+  Quantity quantity;        // as written: 6 significant digits, value = parse of the text
+  std::string source;       // "clarke1983", "rudder lift-slope estimate (Helmbold)"
+  std::string note;         // how it was obtained, e.g. "Y'r - m' (folded set)"
+};
+
+struct FillSummary {
+  std::string ship_id;
+  std::string set_name;      // the set filled (empty when only particulars were filled)
+  bool created_set = false;  // the set did not exist before
+  std::vector<FilledValue> filled;
+  // Estimable names already present: not overwritten, e.g. "Yv (published)".
+  std::vector<std::string> kept;
+  // Estimable names that are absent and were not requested with `only`: left absent.
+  std::vector<std::string> not_requested;
+  // After filling: linear-model coefficients (Xudot, Yvdot, ..., Nd) absent from the set, and
+  // particulars a simulation needs (m_prime, xG_prime, Iz_prime, rudder limits) with no value.
+  std::vector<std::string> still_missing;
+
+  // One line, e.g. "ship 'x', set 'y': filled 10 (Yvdot, ...), kept 2, still missing: Xu, Xudot".
+  std::string BriefReport() const;
+  // A table of every filled value with its source and note, then the kept, not requested and
+  // still missing names.
+  std::string FullReport() const;
+};
+
+// Every name the method can fill, coefficients first then particulars.
+std::vector<std::string> FillableNames(FillMethod method);
+
+// Fills the absent values of `ship` (its set options.set_name, see FillOptions) and describes
+// what was done in *summary.
+// @throws InputError when the options are not valid, a name in options.only is not fillable, or a
+//   particular a requested estimate needs is missing or not positive (the message names the ship
+//   and the particular). The ship is left untouched when it throws.
+void FillShip(const FillOptions& options, Ship* ship, FillSummary* summary);
+
+}  // namespace shipfit
+
+#endif  // SHIPFIT_ESTIMATION_FILL_H_

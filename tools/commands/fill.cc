@@ -1,0 +1,67 @@
+#include "commands/fill.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "commands/common.h"
+#include "shipfit/coefficients/database.h"
+#include "shipfit/core/error.h"
+#include "shipfit/core/text.h"
+#include "shipfit/estimation/fill.h"
+
+namespace shipfit::tools {
+
+void RegisterFill(CLI::App* app, FillArgs* args) {
+  CLI::App* cmd = app->add_subcommand(
+      "fill", "Complete an incomplete derivative set from the ship's particulars (empirical estimates)");
+  cmd->add_option("--ship", args->ship, "Database file, optionally #ship-id (default: the file's first ship)")
+      ->required();
+  cmd->add_option("--method", args->method,
+                  "Estimation method: clarke1983 (hull: Clarke, Gedling & Hine 1983; rudder: lift slope)")
+      ->check(CLI::IsMember(EnumNames(kFillMethodTable)))
+      ->capture_default_str();
+  cmd->add_option("--only", args->only,
+                  "Comma-separated names to fill, e.g. Yv,Yr,Nv,Nr,Yd,Nd,m_prime (default: everything the "
+                  "method can estimate that is absent)");
+  cmd->add_option("--set", args->set,
+                  "Coefficient set to fill (default: the ship's first set; a name the ship does not have "
+                  "creates a new set)");
+  cmd->add_option("--lift-slope", args->lift_slope, "Rudder lift-slope formula: helmbold | prandtl")
+      ->check(CLI::IsMember(EnumNames(kLiftSlopeFormulaTable)))
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Database to write (the input database with the ship filled)")->required();
+  cmd->footer(
+      "Example:\n  shipfit fill --ship coefficients/partial-example.xml#example-bare --method clarke1983 "
+      "--out filled.xml\n  shipfit fill --ship coefficients/partial-example.xml#example-partial --only Yr,Nr,Yd,Nd "
+      "--out filled.xml\nValues already present are never overwritten. Formulas: docs/filling.md.");
+}
+
+int RunFill(const FillArgs& args) {
+  FillOptions options;
+  EnumFromString(kFillMethodTable, args.method, &options.method);
+  EnumFromString(kLiftSlopeFormulaTable, args.lift_slope, &options.lift_slope);
+  options.set_name = args.set;
+  if (!args.only.empty()) {
+    for (const std::string& part : Split(args.only, ',')) {
+      const std::string name = Trim(part);
+      if (name.empty()) throw InputError("--only '" + args.only + "': empty name");
+      options.only.push_back(name);
+    }
+  }
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("--only: " + why);
+
+  const ShipReference ref = ParseShipReference(args.ship);
+  Database db = ReadDatabase(ref.file);
+  Ship& ship = db.FindShip(ref.id);
+  FillSummary summary;
+  FillShip(options, &ship, &summary);
+  // WriteDatabase parses what it is about to write and writes atomically: nothing invalid or
+  // partial reaches --out.
+  WriteDatabase(db, args.out);
+  std::printf("%s", summary.FullReport().c_str());
+  std::printf("wrote %s\n", args.out.c_str());
+  return EXIT_SUCCESS;
+}
+
+}  // namespace shipfit::tools

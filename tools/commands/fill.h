@@ -1,0 +1,37 @@
+// `shipfit fill`: completes an incomplete derivative set from the ship's particulars
+// (docs/filling.md).
+//
+//   shipfit fill --ship PARTIAL.xml[#ID] --method clarke1983 [--only NAMES] [--set NAME]
+//                [--lift-slope helmbold|prandtl] --out FILLED.xml
+//
+// Reads the database, fills the absent values of one ship (shipfit::FillShip), prints what was
+// filled, what was kept and what is still missing, and writes the whole database to --out
+// atomically. Bad input (a particular the method needs is missing, an unknown name in --only)
+// prints "shipfit fill: error: <message>", writes nothing and returns EXIT_FAILURE.
+#ifndef SHIPFIT_TOOLS_COMMANDS_FILL_H_
+#define SHIPFIT_TOOLS_COMMANDS_FILL_H_
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace shipfit::tools {
+
+struct FillArgs {
+  std::string ship;                   // FILE[#ID]; the file's first ship without #ID
+  std::string method = "clarke1983";  // kFillMethodTable
+  std::string only;                   // comma-separated names; empty = everything the method fills
+  std::string set;                    // set to fill; empty = the first set, or a new one
+  std::string lift_slope = "helmbold";
+  std::string out;                    // FILLED.xml
+};
+
+// Adds the subcommand "fill" to `app`, its options bound to *args (which must outlive parsing).
+void RegisterFill(CLI::App* app, FillArgs* args);
+
+// EXIT_SUCCESS, or throws InputError (reported by main as one line, exit code EXIT_FAILURE).
+int RunFill(const FillArgs& args);
+
+}  // namespace shipfit::tools
+
+#endif  // SHIPFIT_TOOLS_COMMANDS_FILL_H_

@@ -1,0 +1,40 @@
+// Metric names shared by `shipfit verify` and `shipfit validate`: the scalar characteristics of a
+// characteristics JSON (ComputeCharacteristics), in the JSON's order, with numeric arrays
+// flattened to key_1, key_2, ... as NumericMetrics() does.
+#ifndef SHIPFIT_TOOLS_COMMANDS_METRIC_NAMES_H_
+#define SHIPFIT_TOOLS_COMMANDS_METRIC_NAMES_H_
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "shipfit/core/json.h"
+#include "shipfit/manoeuvres/manoeuvre.h"
+
+namespace shipfit::tools {
+
+// Every metric the characteristics define, including those not reached (null), in JSON order.
+std::vector<std::string> DefinedMetricNames(const Json& characteristics);
+
+// "advance_m, transfer_m" -> {"advance_m", "transfer_m"}; "" -> {}.
+// @throws InputError naming `option` on an empty name ("a,,b").
+std::vector<std::string> ParseNameList(const std::string& text, const std::string& option);
+
+// @throws InputError "metric 'x' is not defined for manoeuvre 'turn:35' (available: ...)" for the
+// first of `names` that is not in `available`.
+void CheckMetricsDefined(const std::vector<std::string>& names, const std::vector<std::string>& available,
+                         const ManoeuvreSpec& spec);
+
+// The characteristics compared by default in `shipfit validate`: for a turning circle those of
+// Table 4 of the second source paper (advance, transfer, T90, T180, tactical diameter); for a
+// zigzag the first two overshoots, the initial turning time and the period; for a pull-out the
+// residual yaw rate and the decay time constant. Empty for other manoeuvres (meaning: every
+// metric both records define).
+std::vector<std::string> DefaultValidationMetrics(const ManoeuvreSpec& spec);
+
+// The value of `name` in NumericMetrics form, or nullptr when absent or not reached.
+const double* FindMetric(const std::map<std::string, double>& metrics, const std::string& name);
+
+}  // namespace shipfit::tools
+
+#endif  // SHIPFIT_TOOLS_COMMANDS_METRIC_NAMES_H_
