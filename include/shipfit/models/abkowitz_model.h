@@ -197,6 +197,23 @@ void AbkowitzModel::AccelerationsMasked(const T* p, const double* p_fixed, const
     f[2] -= m_ * xg_ * ut * rp;
   }
   const T zero(0.0);
+  const double scale_u = 1.0 / L;  // times U^2: u'dot U^2 / L = du/dt
+  const T u2 = U * U;
+  const int mass_index[5] = {idx_xudot_, idx_yvdot_, idx_yrdot_, idx_nvdot_, idx_nrdot_};
+  bool mass_fixed = free_mask != nullptr;
+  for (int i : mass_index) mass_fixed = mass_fixed && (i < 0 || free_mask[i] == 0);
+  if (mass_fixed) {
+    // Added masses held fixed (the usual fit): invert the mass matrix in plain doubles, so the
+    // Jets only meet scalar products.
+    auto c = [&](int i) { return i >= 0 ? p_fixed[i] : 0.0; };
+    const double m11 = m_ - c(idx_xudot_), m22 = m_ - c(idx_yvdot_), m23 = m_ * xg_ - c(idx_yrdot_);
+    const double m32 = m_ * xg_ - c(idx_nvdot_), m33 = iz_ - c(idx_nrdot_);
+    const double inv_det = 1.0 / (m22 * m33 - m23 * m32);
+    accel[0] = f[0] * (scale_u / m11) * u2;
+    accel[1] = (f[1] * (m33 * inv_det) - f[2] * (m23 * inv_det)) * scale_u * u2;
+    accel[2] = (f[2] * (m22 * inv_det) - f[1] * (m32 * inv_det)) * (scale_u / L) * u2;
+    return;
+  }
   auto coefficient = [&](int i) {
     if (i < 0) return zero;
     if (free_mask != nullptr && free_mask[i] == 0) return T(p_fixed[i]);
@@ -213,7 +230,7 @@ void AbkowitzModel::AccelerationsMasked(const T* p, const double* p_fixed, const
   const T m32 = m_ * xg_ - nvdot;
   const T m33 = iz_ - nrdot;
   const T det = m22 * m33 - m23 * m32;
-  const T scale = U * U / L;  // u'dot * U^2/L = du/dt
+  const T scale = u2 * scale_u;  // u'dot * U^2/L = du/dt
   accel[0] = f[0] / m11 * scale;
   accel[1] = (m33 * f[1] - m23 * f[2]) / det * scale;
   accel[2] = (m22 * f[2] - m32 * f[1]) / det * (scale / L);
