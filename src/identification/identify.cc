@@ -287,14 +287,16 @@ bool Resimulate(const AbkowitzModel& model, const std::vector<double>& p, const 
 
 class ProgressPrinter : public ceres::IterationCallback {
  public:
-  ProgressPrinter(bool verbose, const std::function<bool()>& cancel, const std::string& stage)
-      : verbose_(verbose), cancel_(cancel), stage_(stage) {}
+  ProgressPrinter(bool verbose, const std::function<bool()>& cancel,
+                  const std::function<void(int, double)>& progress, const std::string& stage)
+      : verbose_(verbose), cancel_(cancel), progress_(progress), stage_(stage) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     if (verbose_) {
       std::fprintf(stderr, "[%s] iter %3d  cost %.6e  step %.3e  tr_radius %.2e  %s  %.2f s\n", stage_.c_str(),
                    s.iteration, s.cost, s.step_norm, s.trust_region_radius,
                    s.step_is_successful ? "ok" : "rejected", s.cumulative_time_in_seconds);
     }
+    if (progress_) progress_(s.iteration, s.cost);
     if (cancel_ && cancel_()) return ceres::SOLVER_ABORT;
     return ceres::SOLVER_CONTINUE;
   }
@@ -302,6 +304,7 @@ class ProgressPrinter : public ceres::IterationCallback {
  private:
   bool verbose_;
   const std::function<bool()>& cancel_;
+  const std::function<void(int, double)>& progress_;
   std::string stage_;
 };
 
@@ -498,7 +501,7 @@ bool Identify(const AbkowitzModel& model, const std::vector<Trial>& trials, cons
       so.gradient_check_numeric_derivative_relative_step_size = 1e-7;
     }
     so.minimizer_progress_to_stdout = false;
-    ProgressPrinter printer(options.verbose, options.cancel, multiple ? "multiple" : "single");
+    ProgressPrinter printer(options.verbose, options.cancel, options.progress, multiple ? "multiple" : "single");
     so.callbacks.push_back(&printer);
     ceres::Solve(so, problem.get(), out);
     return problem;

@@ -64,8 +64,9 @@ struct ChannelSigmas {
 struct IdentificationOptions {
   ShootingType shooting = ShootingType::kAuto;  // kAuto: multiple shooting, then a single-shooting polish
   double segment_length = 60.0;   // [s], multiple shooting
-  double max_step = 0.5;          // [s] largest RK4 step; substeps per sample interval follow
-                                  // (global error ~ (h/T2)^4: 2e-5 relative for the Mariner)
+  double max_step = 1.0;          // [s] largest RK4 step; substeps per sample interval follow.
+                                  // Mariner 700 s turn at h = 1 s: heading error 2e-4 deg,
+                                  // position 2 mm (docs/identification.md)
   ChannelSigmas sigmas;
   double continuity_factor = 1.0; // continuity sigma = factor * measurement sigma of each state
   double initial_state_factor = 1.0;  // initial-state prior sigma = factor * measurement sigma
@@ -75,6 +76,10 @@ struct IdentificationOptions {
   int threads = 1;
   bool verbose = true;            // one line per iteration on stderr
   std::function<bool()> cancel;   // return true to stop the solve (GUI)
+  // Called after every solver iteration with the iteration number (from 0, restarting in each
+  // stage: multiple shooting, then the single-shooting polish) and the cost; may be empty. Runs on
+  // the thread that called Identify(): a GUI copies the numbers into atomics for its window.
+  std::function<void(int iteration, double cost)> progress;
   // Tests: Ceres checks every cost function's Jacobian against numeric differences at every
   // evaluation (GradientChecker); a mismatch ends the solve with FAILURE.
   bool check_gradients = false;
