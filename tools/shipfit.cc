@@ -12,9 +12,14 @@
 #include "commands/characteristics.h"
 #include "commands/check.h"
 #include "commands/common.h"
+#include "commands/fill.h"
 #include "commands/fit.h"
 #include "commands/gci.h"
+#include "commands/sensitivity.h"
 #include "commands/simulate.h"
+#include "commands/uncertainty.h"
+#include "commands/validate.h"
+#include "commands/verify.h"
 #include "shipfit/core/error.h"
 #include "shipfit/version.h"
 
@@ -36,6 +41,16 @@ int main(int argc, char** argv) {
   shipfit::tools::RegisterFit(&app, &fit_args);
   shipfit::tools::GciArgs gci_args;
   shipfit::tools::RegisterGci(&app, &gci_args);
+  shipfit::tools::FillArgs fill_args;
+  shipfit::tools::RegisterFill(&app, &fill_args);
+  shipfit::tools::VerifyArgs verify_args;
+  shipfit::tools::RegisterVerify(&app, &verify_args);
+  shipfit::tools::ValidateArgs validate_args;
+  shipfit::tools::RegisterValidate(&app, &validate_args);
+  shipfit::tools::SensitivityArgs sensitivity_args;
+  shipfit::tools::RegisterSensitivity(&app, &sensitivity_args);
+  shipfit::tools::UncertaintyArgs uncertainty_args;
+  shipfit::tools::RegisterUncertainty(&app, &uncertainty_args);
 
   CLI11_PARSE(app, argc, argv);
   const std::string command = app.get_subcommands().front()->get_name();
@@ -45,6 +60,11 @@ int main(int argc, char** argv) {
     if (command == "check") return shipfit::tools::RunCheck(check_args);
     if (command == "fit") return shipfit::tools::RunFit(fit_args);
     if (command == "gci") return shipfit::tools::RunGci(gci_args);
+    if (command == "fill") return shipfit::tools::RunFill(fill_args);
+    if (command == "verify") return shipfit::tools::RunVerify(verify_args);
+    if (command == "validate") return shipfit::tools::RunValidate(validate_args);
+    if (command == "sensitivity") return shipfit::tools::RunSensitivity(sensitivity_args);
+    if (command == "uncertainty") return shipfit::tools::RunUncertainty(uncertainty_args);
   } catch (const shipfit::InputError& e) {
     std::fprintf(stderr, "shipfit %s: error: %s\n", command.c_str(), e.what());
     return EXIT_FAILURE;

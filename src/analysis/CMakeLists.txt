@@ -1,2 +1,2 @@
-shipfit_add_library(analysis SOURCES manoeuvre_characteristics.cc
-                    DEPS shipfit::manoeuvres shipfit::characteristics)
+shipfit_add_library(analysis SOURCES manoeuvre_characteristics.cc sensitivity.cc uncertainty.cc
+                    DEPS shipfit::manoeuvres shipfit::characteristics Threads::Threads)

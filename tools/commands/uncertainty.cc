@@ -1,0 +1,172 @@
+#include "commands/uncertainty.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "commands/common.h"
+#include "shipfit/analysis/uncertainty.h"
+#include "shipfit/coefficients/database.h"
+#include "shipfit/core/error.h"
+#include "shipfit/core/file.h"
+#include "shipfit/core/json.h"
+#include "shipfit/core/text.h"
+#include "shipfit/manoeuvres/manoeuvre.h"
+#include "shipfit/version.h"
+
+namespace shipfit::tools {
+
+namespace {
+
+// "A, B ,C" -> {"A", "B", "C"}; "all" or "" -> {} (everything).
+std::vector<std::string> NameList(const std::string& text) {
+  std::vector<std::string> out;
+  if (Trim(text) == "all") return out;
+  for (const std::string& item : Split(text, ',')) {
+    const std::string name = Trim(item);
+    if (!name.empty()) out.push_back(name);
+  }
+  return out;
+}
+
+// JSON numbers are written with 12 significant digits: larger seeds go out as text so that the
+// run can be repeated exactly.
+Json SeedJson(std::uint64_t seed) {
+  if (seed < 1000000000000ULL) return Json(static_cast<double>(seed));
+  return Json(std::to_string(seed));
+}
+
+}  // namespace
+
+void RegisterUncertainty(CLI::App* app, UncertaintyArgs* args) {
+  CLI::App* cmd = app->add_subcommand(
+      "uncertainty", "Monte-Carlo propagation of coefficient uncertainty to a manoeuvre's characteristics");
+  cmd->add_option("--ship", args->ship, "Database file, optionally #ship-id (default: the file's first ship)")
+      ->required();
+  cmd->add_option("--set", args->set, "Coefficient set name (default: the ship's first set)");
+  cmd->add_option("--manoeuvre", args->manoeuvre, "turn:35 | zigzag:10/10 | pullout:35 | ... (run until complete)")
+      ->required();
+  cmd->add_option("--from-fit", args->from_fit,
+                  "FIT.json of 'shipfit fit --report': fitted values and their covariance (std_error, correlation)");
+  cmd->add_option("--sigma", args->sigma, "Independent relative sigma REL: sigma = REL * |value| (e.g. 0.05)");
+  cmd->add_option("--coefficients", args->coefficients, "With --sigma: NAME,NAME,... or all (default: all)");
+  cmd->add_option("--metrics", args->metrics,
+                  "NAME,NAME,... of the characteristics JSON, arrays as key_N (default: every characteristic)");
+  cmd->add_option("--samples", args->samples, "Number of Monte-Carlo samples N (>= 2)")->required();
+  cmd->add_option("--seed", args->seed, "Seed of the std::mt19937_64 generator (default 1)");
+  cmd->add_option("--threads", args->threads, "Simulation threads, 0 = all cores (results do not depend on it)");
+  cmd->add_option("--tolerance", args->tolerance, "Dormand-Prince relative tolerance (default 1e-6)");
+  cmd->add_flag("--drift-correction", args->drift_correction,
+                "Evaluate the rudder terms at the effective angle delta - beta_R (drift angle at the rudder)");
+  cmd->add_option("--summary", args->summary, "UQ.json: per-characteristic mean, std, 2.5 % and 97.5 % quantiles");
+  cmd->footer(
+      "Example:\n  shipfit uncertainty --ship coefficients/mariner.xml --manoeuvre turn:35 --sigma 0.05 "
+      "--samples 1000 --seed 7 --threads 2 --summary uq.json\n  shipfit uncertainty --ship tuned.xml "
+      "--manoeuvre zigzag:10/10 --from-fit fit.json --samples 500 --summary uq_fit.json");
+}
+
+int RunUncertainty(const UncertaintyArgs& args) {
+  // Cheap checks first.
+  const bool from_fit = !args.from_fit.empty();
+  const bool from_sigma = !Trim(args.sigma).empty();
+  if (from_fit && from_sigma) throw InputError("give either --from-fit FIT.json or --sigma REL, not both");
+  if (!from_fit && !from_sigma) throw InputError("give --from-fit FIT.json or --sigma REL");
+  double relative_sigma = 0.0;
+  if (from_sigma && (!ParseDouble(args.sigma, &relative_sigma) || !(relative_sigma > 0 && relative_sigma <= 1))) {
+    throw InputError("--sigma: '" + args.sigma + "' is not a relative sigma in (0, 1]");
+  }
+  if (from_fit && !NameList(args.coefficients).empty()) {
+    throw InputError("--coefficients applies to --sigma only: with --from-fit the fitted coefficients vary");
+  }
+  UncertaintyOptions options;
+  options.samples = args.samples;
+  options.seed = args.seed;
+  options.threads = args.threads;
+  options.metrics = NameList(args.metrics);
+  options.simulation.integrator.tolerance = args.tolerance;
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+
+  const ShipReference ref = ParseShipReference(args.ship);
+  const Database db = ReadDatabase(ref.file);
+  const Ship& ship = db.FindShip(ref.id);
+  const CoefficientSet& set = ship.FindSet(args.set);
+  ModelOptions model_options;
+  model_options.drift_correction = args.drift_correction;
+  const AbkowitzModel model = AbkowitzModel::Build(ship, set, model_options);
+  const ManoeuvreSpec manoeuvre = ManoeuvreSpec::Parse(args.manoeuvre);
+
+  CoefficientDistribution distribution;
+  if (from_fit) {
+    distribution = DistributionFromFit(model, ship, set, Json::Parse(ReadFile(args.from_fit), args.from_fit), args.from_fit);
+  } else {
+    const std::vector<std::string> names = NameList(args.coefficients);
+    for (const std::string& name : names) {
+      if (set.Find(name) == nullptr) {
+        throw InputError("--coefficients: '" + name + "' is not in set '" + set.name + "' of ship '" + ship.id +
+                         "' (" + ref.file + ")");
+      }
+    }
+    distribution = RelativeSigmaDistribution(model, relative_sigma, names);
+  }
+
+  UncertaintySummary summary;
+  PropagateUncertainty(model, manoeuvre, distribution, options, &summary);
+
+  // ---- UQ.json ------------------------------------------------------------------------------
+  Json coefficients = Json::Array();
+  for (std::size_t i = 0; i < distribution.indices.size(); ++i) {
+    const int idx = distribution.indices[i];
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    coefficients.Push(Json::Object()
+                          .Set("name", distribution.names[i])
+                          .Set("mean", model.ConventionSign(idx) * distribution.mean(k))
+                          .Set("std", std::sqrt(distribution.covariance(k, k))));
+  }
+  Json metrics = Json::Object();
+  for (const MetricStatistics& m : summary.metrics) {
+    metrics.Set(m.name, Json::Object()
+                            .Set("nominal", m.nominal)
+                            .Set("mean", m.mean)
+                            .Set("std", m.std)
+                            .Set("q025", m.q025)
+                            .Set("q975", m.q975)
+                            .Set("min", m.min)
+                            .Set("max", m.max));
+  }
+  Json failures = Json::Array();
+  for (const std::string& f : summary.failures) failures.Push(f);
+  Json notes = Json::Array();
+  for (const std::string& n : summary.notes) notes.Push(n);
+  Json report = Json::Object();
+  report.Set("shipfit_version", SHIPFIT_VERSION_STRING).Set("command", CommandLine());
+  report.Set("ship", ship.id).Set("set", set.name).Set("manoeuvre", manoeuvre.text);
+  report.Set("source", summary.source);
+  if (from_fit) report.Set("from_fit", args.from_fit);
+  else report.Set("sigma", relative_sigma);
+  report.Set("samples", summary.samples).Set("failed", summary.failed);
+  report.Set("seed", SeedJson(summary.seed)).Set("threads", summary.threads);
+  report.Set("integrator", EnumToString(kIntegratorTypeTable, options.simulation.integrator.type));
+  report.Set("tolerance", options.simulation.integrator.tolerance);
+  report.Set("duration", "until the manoeuvre is complete");
+  report.Set("quantiles", "linear interpolation between order statistics (Hyndman-Fan type 7)");
+  report.Set("convention", "coefficient means in the set's stored convention (rudder_sign '" +
+                               EnumToString(kRudderSignTable, set.rudder_sign) + "')");
+  report.Set("coefficients", coefficients).Set("metrics", metrics);
+  report.Set("failures", failures).Set("notes", notes).Set("time_s", summary.seconds);
+  if (!args.summary.empty()) WriteFileAtomically(args.summary, report.Dump());
+
+  std::printf("%s: %s, %s\n", ship.name.empty() ? ship.id.c_str() : ship.name.c_str(), set.name.c_str(),
+              manoeuvre.Describe().c_str());
+  std::printf("%s", summary.BriefReport().c_str());
+  std::printf("%s", summary.Table().c_str());
+  if (!args.summary.empty()) std::printf("wrote %s\n", args.summary.c_str());
+  if (!summary.IsUsable()) {
+    std::fprintf(stderr, "shipfit uncertainty: fewer than 2 of %d samples succeeded: no statistics\n", summary.samples);
+    return 3;
+  }
+  return EXIT_SUCCESS;
+}
+
+}  // namespace shipfit::tools
