@@ -243,3 +243,49 @@ TEST(Identify, BadConfigurationsAreRejected) {
 
 }  // namespace
 }  // namespace shipfit
+
+#include "shipfit/identification/regression.h"
+
+namespace shipfit {
+namespace {
+
+// Equation-error regression on noisy trials lands near the truth from a start 40 % off, and the
+// output-error fit from there converges to it.
+TEST(Regression, EquationErrorStartIsCloseAndTheFitConvergesFromIt) {
+  Mariner m;
+  std::vector<double> truth = m.model.parameters();
+  const std::vector<std::string> free = {"Yv", "Yr", "Nv", "Nr", "Yd", "Nd"};
+  const std::array<double, 6> low_noise = {0.2, 0.2, DegToRad(0.01), 0.002, 0.002, DegToRad(0.001)};
+  std::vector<Trial> trials = {SyntheticTrial(m.model, truth, "turn:35", 400, low_noise, 21),
+                               SyntheticTrial(m.model, truth, "zigzag:20/20", 400, low_noise, 22),
+                               SyntheticTrial(m.model, truth, "zigzag:-10/10", 400, low_noise, 23)};
+  std::vector<double> p = truth;
+  for (const auto& name : free) p[static_cast<std::size_t>(m.model.IndexOf(name))] *= 1.4;
+  RegressionSummary reg;
+  EquationErrorStart(m.model, trials, free, &p, &reg);
+  EXPECT_EQ(reg.regressed.size(), free.size());
+  for (const auto& name : free) {
+    const auto i = static_cast<std::size_t>(m.model.IndexOf(name));
+    EXPECT_LT(std::abs(p[i] - truth[i]), 0.15 * std::abs(truth[i])) << name << " " << p[i] << " vs " << truth[i];
+  }
+  FitConfig config;
+  config.free = free;
+  IdentificationOptions options;
+  options.verbose = false;
+  IdentificationSummary summary;
+  ASSERT_TRUE(Identify(m.model, trials, config, options, &p, &summary)) << summary.BriefReport();
+  for (const auto& e : summary.coefficients) {
+    EXPECT_LT(std::abs(e.value - truth[static_cast<std::size_t>(e.index)]), 4.0 * e.std_error) << e.name;
+  }
+}
+
+TEST(Regression, NeedsVelocitiesOrPositionsAndHeading) {
+  Mariner m;
+  Trial only_rate = SyntheticTrial(m.model, m.model.parameters(), "turn:35", 60, kNoise, 24, {Channel::kR});
+  std::vector<double> p = m.model.parameters();
+  RegressionSummary reg;
+  EXPECT_THROW(EquationErrorStart(m.model, {only_rate}, {"Yv"}, &p, &reg), InputError);
+}
+
+}  // namespace
+}  // namespace shipfit

@@ -250,3 +250,61 @@ TEST(Cli, FitBadInputWritesNothing) {
 
 }  // namespace
 }  // namespace shipfit
+
+namespace shipfit {
+namespace {
+
+// The designer's path for an incomplete set: fill the gaps from the particulars, then fit only
+// what was not published, with the estimates as priors.
+TEST(Cli, FillThenFitMissingUsesEstimatesAsPriors) {
+  const std::string dir = testing::TempDir("cli_fill_fit");
+  ASSERT_EQ(Shipfit("fill --ship coefficients/partial-example.xml#example-partial --method clarke1983 --out " + dir +
+                        "/filled.xml",
+                    dir)
+                .code,
+            0);
+  // Truth: the filled ship with two estimated derivatives 15 % off their estimates.
+  Database truth = ReadDatabase(dir + "/filled.xml");
+  CoefficientSet& set = truth.FindShip("example-partial").FindSet("");
+  int estimated = 0;
+  for (Coefficient& c : set.coefficients) {
+    if (c.provenance != Provenance::kEstimated) continue;
+    ++estimated;
+    if (c.name == "Nr" || c.name == "Yr") c.quantity = Quantity::FromValue(1.15 * c.value());
+  }
+  ASSERT_GT(estimated, 2);
+  WriteDatabase(truth, dir + "/truth.xml");
+  ASSERT_EQ(Shipfit("simulate --ship " + dir + "/truth.xml#example-partial --manoeuvre zigzag:20/20 --duration 500 "
+                    "--noise x=1,y=1,psi=0.1,u=0.02,v=0.02,r=0.01 --out " + dir + "/zz.csv",
+                    dir)
+                .code,
+            0);
+  const Result r = Shipfit("fit --ship " + dir + "/filled.xml#example-partial --trial " + dir +
+                               "/zz.csv --free missing --quiet --out " + dir + "/tuned.xml --report " + dir + "/fit.json",
+                           dir);
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const Json j = Json::Parse(ReadFile(dir + "/fit.json"), "fit.json");
+  ASSERT_EQ(static_cast<int>(j["coefficients"].size()), estimated);
+  for (std::size_t i = 0; i < j["coefficients"].size(); ++i) {
+    EXPECT_TRUE(j["coefficients"][i].Has("prior_sigma")) << j["coefficients"][i]["name"].AsString();
+    EXPECT_TRUE(j["coefficients"][i].Has("posterior_prior_ratio"));
+  }
+  const Database tuned = ReadDatabase(dir + "/tuned.xml");
+  const Database filled = ReadDatabase(dir + "/filled.xml");
+  for (const Coefficient& c : filled.FindShip("example-partial").FindSet("").coefficients) {
+    const Coefficient* t = tuned.FindShip("example-partial").FindSet("").Find(c.name);
+    if (c.provenance == Provenance::kPublished) {
+      EXPECT_EQ(t->quantity.text, c.quantity.text) << c.name;  // published values are never touched
+    } else {
+      EXPECT_EQ(t->provenance, Provenance::kFitted) << c.name;
+    }
+  }
+  // The data pull the strongly excited yaw damping towards the truth.
+  const double nr_truth = truth.FindShip("example-partial").FindSet("").Find("Nr")->value();
+  const double nr_est = filled.FindShip("example-partial").FindSet("").Find("Nr")->value();
+  const double nr_fit = tuned.FindShip("example-partial").FindSet("").Find("Nr")->value();
+  EXPECT_LT(std::abs(nr_fit - nr_truth), std::abs(nr_est - nr_truth));
+}
+
+}  // namespace
+}  // namespace shipfit

@@ -26,7 +26,8 @@ void RegisterFit(CLI::App* app, FitArgs* args) {
   cmd->add_option("--set", args->set, "Coefficient set to start from (default: the ship's first)");
   cmd->add_option("--trial", args->trials, "Trial CSV (repeat for several trials)")->required();
   cmd->add_option("--free", args->free,
-                  "Coefficients to fit: NAME,NAME,... | linear | nonlinear | missing (not published)")
+                  "Coefficients to fit: NAME,NAME,... | linear | nonlinear | missing (not published; their "
+                  "estimates become priors: sigma = std_error, else --prior-sigma, else 30 %)")
       ->required();
   cmd->add_option("--fixed", args->fixed, "Coefficients to keep fixed (removed from --free)");
   cmd->add_option("--bound", args->bounds, "NAME=LO:HI in the set's own convention (repeatable)");
@@ -55,6 +56,10 @@ void RegisterFit(CLI::App* app, FitArgs* args) {
 }
 
 namespace {
+
+// Prior sigma of an estimated coefficient under --free missing, relative to the estimate, when the
+// database gives no standard error: Clarke-type regressions scatter by tens of per cent.
+constexpr double kMissingPriorRelativeSigma = 0.3;
 
 std::vector<std::string> Names(const std::string& list) {
   std::vector<std::string> out;
@@ -176,12 +181,16 @@ int RunFit(const FitArgs& args) {
     }
     add_prior(Trim(pr.substr(0, eq)), sigma);
   }
-  // Estimated coefficients fitted with --free missing keep their estimate as a prior.
+  // Estimated coefficients fitted with --free missing keep their estimate as a prior: sigma = its
+  // standard error when the database has one, else --prior-sigma, else 30 % of the estimate.
   if (mode == "missing") {
     for (const std::string& name : free) {
       const Coefficient* c = set.Find(name);
-      if (config.priors.count(name) == 0 && c->std_error && c->std_error->value > 0) {
+      if (config.priors.count(name) > 0) continue;
+      if (c->std_error && c->std_error->value > 0) {
         add_prior(name, c->std_error->value);
+      } else if (c->value() != 0.0) {
+        add_prior(name, kMissingPriorRelativeSigma * std::abs(c->value()));
       }
     }
   }
