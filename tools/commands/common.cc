@@ -18,6 +18,19 @@ ShipReference ParseShipReference(const std::string& text) {
   return ref;
 }
 
+LoadedShip LoadShip(const std::string& ship_reference, const std::string& set_name, bool drift_correction) {
+  const ShipReference ref = ParseShipReference(ship_reference);
+  LoadedShip loaded;
+  loaded.file = ref.file;
+  loaded.db = ReadDatabase(ref.file);
+  loaded.ship = &loaded.db.FindShip(ref.id);
+  loaded.set = &loaded.ship->FindSet(set_name);
+  ModelOptions options;
+  options.drift_correction = drift_correction;
+  loaded.model = AbkowitzModel::Build(*loaded.ship, *loaded.set, options);
+  return loaded;
+}
+
 std::string CommandLine() { return g_command_line; }
 
 void SetCommandLine(int argc, char** argv) {

@@ -64,13 +64,10 @@ void RegisterSensitivity(CLI::App* app, SensitivityArgs* args) {
 }
 
 int RunSensitivity(const SensitivityArgs& args) {
-  const ShipReference ref = ParseShipReference(args.ship);
-  const Database db = ReadDatabase(ref.file);
-  const Ship& ship = db.FindShip(ref.id);
-  const CoefficientSet& set = ship.FindSet(args.set);
-  ModelOptions model_options;
-  model_options.drift_correction = args.drift_correction;
-  const AbkowitzModel model = AbkowitzModel::Build(ship, set, model_options);
+  const LoadedShip loaded = LoadShip(args.ship, args.set, args.drift_correction);
+  const Ship& ship = *loaded.ship;
+  const CoefficientSet& set = *loaded.set;
+  const AbkowitzModel& model = loaded.model;
   const ManoeuvreSpec manoeuvre = ManoeuvreSpec::Parse(args.manoeuvre);
   if (args.top < 0) throw InputError("--top must not be negative");
 
@@ -79,7 +76,7 @@ int RunSensitivity(const SensitivityArgs& args) {
   for (const std::string& name : options.coefficients) {
     if (set.Find(name) == nullptr) {
       throw InputError("--coefficients: '" + name + "' is not in set '" + set.name + "' of ship '" + ship.id + "' (" +
-                       ref.file + ")");
+                       loaded.file + ")");
     }
   }
   options.metrics = NameList(args.metrics);

@@ -80,13 +80,10 @@ void RegisterSimulate(CLI::App* app, SimulateArgs* args) {
 }
 
 int RunSimulate(const SimulateArgs& args) {
-  const ShipReference ref = ParseShipReference(args.ship);
-  const Database db = ReadDatabase(ref.file);
-  const Ship& ship = db.FindShip(ref.id);
-  const CoefficientSet& set = ship.FindSet(args.set);
-  ModelOptions model_options;
-  model_options.drift_correction = args.drift_correction;
-  const AbkowitzModel model = AbkowitzModel::Build(ship, set, model_options);
+  const LoadedShip loaded = LoadShip(args.ship, args.set, args.drift_correction);
+  const Ship& ship = *loaded.ship;
+  const CoefficientSet& set = *loaded.set;
+  const AbkowitzModel& model = loaded.model;
   const ManoeuvreSpec manoeuvre = ManoeuvreSpec::Parse(args.manoeuvre);
 
   SimulationConfig config;
@@ -102,7 +99,7 @@ int RunSimulate(const SimulateArgs& args) {
 
   Trajectory run;
   const SimulationStatus status = Simulate(model, manoeuvre, config, &run);
-  if (!status.ok()) throw InputError(ref.file + ": ship '" + ship.id + "', set '" + set.name + "': " + status.message);
+  if (!status.ok()) throw InputError(loaded.file + ": ship '" + ship.id + "', set '" + set.name + "': " + status.message);
 
   run.comments = {
       "shipfit " + std::string(SHIPFIT_VERSION_STRING) + " simulate",

@@ -88,13 +88,10 @@ int RunUncertainty(const UncertaintyArgs& args) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
 
-  const ShipReference ref = ParseShipReference(args.ship);
-  const Database db = ReadDatabase(ref.file);
-  const Ship& ship = db.FindShip(ref.id);
-  const CoefficientSet& set = ship.FindSet(args.set);
-  ModelOptions model_options;
-  model_options.drift_correction = args.drift_correction;
-  const AbkowitzModel model = AbkowitzModel::Build(ship, set, model_options);
+  const LoadedShip loaded = LoadShip(args.ship, args.set, args.drift_correction);
+  const Ship& ship = *loaded.ship;
+  const CoefficientSet& set = *loaded.set;
+  const AbkowitzModel& model = loaded.model;
   const ManoeuvreSpec manoeuvre = ManoeuvreSpec::Parse(args.manoeuvre);
 
   CoefficientDistribution distribution;
@@ -105,7 +102,7 @@ int RunUncertainty(const UncertaintyArgs& args) {
     for (const std::string& name : names) {
       if (set.Find(name) == nullptr) {
         throw InputError("--coefficients: '" + name + "' is not in set '" + set.name + "' of ship '" + ship.id +
-                         "' (" + ref.file + ")");
+                         "' (" + loaded.file + ")");
       }
     }
     distribution = RelativeSigmaDistribution(model, relative_sigma, names);

@@ -121,13 +121,10 @@ int RunValidate(const ValidateArgs& args) {
   const std::vector<std::string> requested = ParseNameList(args.metrics, "--metrics");
   const Trajectory trial = ReadTrajectoryCsv(args.trial);
   const ManoeuvreSpec spec = ManoeuvreSpec::Parse(args.manoeuvre);
-  const ShipReference ref = ParseShipReference(args.ship);
-  const Database db = ReadDatabase(ref.file);
-  const Ship& ship = db.FindShip(ref.id);
-  const CoefficientSet& set = ship.FindSet(args.set);
-  ModelOptions model_options;
-  model_options.drift_correction = args.drift_correction;
-  const AbkowitzModel model = AbkowitzModel::Build(ship, set, model_options);
+  const LoadedShip loaded = LoadShip(args.ship, args.set, args.drift_correction);
+  const Ship& ship = *loaded.ship;
+  const CoefficientSet& set = *loaded.set;
+  const AbkowitzModel& model = loaded.model;
   const std::map<std::string, double> uncertainty =
       args.uncertainty.empty() ? std::map<std::string, double>()
                                : ReadUncertainty(args.uncertainty, ship.id, set.name, spec.text);
@@ -160,7 +157,7 @@ int RunValidate(const ValidateArgs& args) {
   if (!config.IsValid(&why)) throw InputError(why);
   Trajectory run;
   const SimulationStatus status = Simulate(model, spec, config, &run);
-  if (!status.ok()) throw InputError(ref.file + ": ship '" + ship.id + "', set '" + set.name + "': " + status.message);
+  if (!status.ok()) throw InputError(loaded.file + ": ship '" + ship.id + "', set '" + set.name + "': " + status.message);
   std::string predicted_text;
   const Json predicted = ComputeCharacteristics(run, spec, length, u0, &predicted_text);
 

@@ -141,13 +141,10 @@ int RunVerify(const VerifyArgs& args) {
   // Everything that can be checked without simulating first.
   const std::array<double, 3> h = ParseSteps(args.steps);
   const std::vector<std::string> requested = ParseNameList(args.metrics, "--metrics");
-  const ShipReference ref = ParseShipReference(args.ship);
-  const Database db = ReadDatabase(ref.file);
-  const Ship& ship = db.FindShip(ref.id);
-  const CoefficientSet& set = ship.FindSet(args.set);
-  ModelOptions model_options;
-  model_options.drift_correction = args.drift_correction;
-  const AbkowitzModel model = AbkowitzModel::Build(ship, set, model_options);
+  const LoadedShip loaded = LoadShip(args.ship, args.set, args.drift_correction);
+  const Ship& ship = *loaded.ship;
+  const CoefficientSet& set = *loaded.set;
+  const AbkowitzModel& model = loaded.model;
   const ManoeuvreSpec spec = ManoeuvreSpec::Parse(args.manoeuvre);
   if (args.speed < 0) throw InputError("--speed must be positive (or 0 for the ship's U0)");
 
