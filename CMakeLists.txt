@@ -30,6 +30,23 @@ configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/shipfit/
 add_subdirectory(src)
 add_subdirectory(tools)
 
+# The desktop application (gui/, docs/gui.md): off with a message when Dear ImGui or GLFW is missing.
+option(SHIPFIT_BUILD_GUI "Build the desktop application shipfit-gui (Dear ImGui, GLFW, OpenGL)" ON)
+if(SHIPFIT_BUILD_GUI)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+    pkg_check_modules(GLFW QUIET IMPORTED_TARGET glfw3)
+  endif()
+  if(IMGUI_FOUND AND GLFW_FOUND)
+    add_subdirectory(gui)
+  else()
+    message(STATUS "SHIPFIT_BUILD_GUI switched off: pkg-config finds no imgui or no glfw3 "
+                   "(apt-get install libimgui-dev libglfw3-dev)")
+    set(SHIPFIT_BUILD_GUI OFF)
+  endif()
+endif()
+
 if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)

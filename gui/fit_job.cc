@@ -1,0 +1,184 @@
+#include "fit_job.h"
+
+#include <chrono>
+#include <exception>
+
+#include "shipfit/core/text.h"
+
+namespace shipfit::gui {
+
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+std::set<std::string> FitSetup::Preset(const CoefficientSet& set, bool linear) {
+  std::set<std::string> free;
+  for (const Coefficient& c : set.coefficients) {
+    if (c.term.IsAcceleration()) continue;
+    if ((linear && c.term.Degree() == 1) || (!linear && c.term.Degree() >= 2)) free.insert(c.name);
+  }
+  return free;
+}
+
+FitJob::~FitJob() {
+  cancel_.store(true);
+  Join();
+}
+
+void FitJob::Join() {
+  if (thread_.joinable()) thread_.join();
+}
+
+double FitJob::seconds() const {
+  const double start = start_time_.load();
+  if (start <= 0) return 0.0;
+  const double end = end_time_.load();
+  return (end >= 0 ? end : Now()) - start;
+}
+
+std::vector<double> FitJob::CostHistory() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return history_;
+}
+
+bool FitJob::TakeOutcome(FitOutcome* outcome) {
+  if (running_.load()) return false;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!outcome_) return false;
+  *outcome = std::move(*outcome_);
+  outcome_.reset();
+  return true;
+}
+
+bool FitJob::Start(AppState* state, const FitSetup& setup) {
+  MessageLog& log = state->log();
+  if (running_.load()) {
+    log.Error("fit: a fit is already running (cancel it first)");
+    return false;
+  }
+  Join();  // a finished thread
+  const AbkowitzModel* model = state->model();
+  if (model == nullptr) {
+    log.Error("fit: no model to fit: " + state->model_error());
+    return false;
+  }
+  if (setup.free.empty()) {
+    log.Error("fit: no free coefficient (tick them in the Fit column of the Coefficients tab, or use a preset)");
+    return false;
+  }
+  for (const std::string& name : setup.free) {
+    if (model->IndexOf(name) < 0) {
+      log.Error("fit: free coefficient '" + name + "' is not in the model of set '" + state->set()->name +
+                "' (with the linear equations only degree-1 terms are in the model)");
+      return false;
+    }
+  }
+  if (setup.trial_files.empty()) {
+    log.Error("fit: give at least one trial CSV");
+    return false;
+  }
+  Request request;
+  request.model = *model;
+  request.ship = *state->ship();
+  request.simulation = state->Config();
+  request.current_spec = state->spec();
+  FitOutcome outcome;
+  try {
+    for (const std::string& file : setup.trial_files) {
+      Trajectory data = ReadTrajectoryCsv(file);
+      outcome.measured.push_back(data);
+      request.trials.push_back(PrepareTrial(file, std::move(data)));
+    }
+  } catch (const std::exception& e) {
+    log.Error(std::string("fit: ") + e.what());
+    return false;
+  }
+  request.config.free.assign(setup.free.begin(), setup.free.end());
+  request.options.shooting = setup.shooting;
+  request.options.segment_length = setup.segment_length;
+  request.options.max_iterations = setup.max_iterations;
+  request.options.verbose = false;
+  request.options.threads = 1;
+  std::string why;
+  if (!request.options.IsValid(&why)) {
+    log.Error("fit: " + why);
+    return false;
+  }
+  request.options.cancel = [this] { return cancel_.load(); };
+  request.options.progress = [this](int iteration, double cost) {
+    if (iteration == 0) stage_.fetch_add(1);
+    iteration_.store(iteration);
+    cost_.store(cost);
+    std::lock_guard<std::mutex> lock(mutex_);
+    history_.push_back(cost);
+  };
+  outcome.start = model->parameters();
+  outcome.ship_id = state->ship()->id;
+  outcome.set_name = state->set()->name;
+  outcome.database_generation = state->database_generation();
+  outcome.trial_files = setup.trial_files;
+
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    history_.clear();
+    outcome_.reset();
+  }
+  cancel_.store(false);
+  iteration_.store(-1);
+  stage_.store(0);
+  cost_.store(0.0);
+  start_time_.store(Now());
+  end_time_.store(-1.0);
+  running_.store(true);
+  std::string free_list;
+  for (const std::string& name : setup.free) free_list += (free_list.empty() ? "" : ",") + name;
+  log.Info("fit started: " + std::to_string(setup.free.size()) + " free (" + free_list + "), " +
+           std::to_string(setup.trial_files.size()) + " trial(s)");
+  thread_ = std::thread(&FitJob::Run, this, std::move(request), std::move(outcome));
+  return true;
+}
+
+void FitJob::Run(Request request, FitOutcome outcome) {
+  outcome.fitted = outcome.start;
+  try {
+    Identify(request.model, request.trials, request.config, request.options, &outcome.fitted, &outcome.summary);
+    outcome.ok = true;
+  } catch (const std::exception& e) {
+    outcome.error = e.what();
+  }
+  outcome.cancelled = cancel_.load();
+  if (outcome.ok) {
+    for (const CoefficientEstimate& e : outcome.summary.coefficients) {
+      FittedValue v;
+      v.name = e.name;
+      v.start = e.start * request.model.ConventionSign(e.index);
+      v.value = e.value * request.model.ConventionSign(e.index);
+      v.std_error = e.std_error;
+      v.at_bound = e.at_bound;
+      outcome.values.push_back(v);
+    }
+    // Before/after comparison on the first trial's manoeuvre.
+    try {
+      const std::string text = Trim(request.trials.front().data.Comment("manoeuvre"));
+      const ManoeuvreSpec spec = text.empty() ? request.current_spec : ManoeuvreSpec::Parse(text);
+      outcome.comparison_manoeuvre = spec.text;
+      outcome.before = AppState::SimulateRun(request.model, outcome.start, spec, request.simulation, request.ship);
+      outcome.after = AppState::SimulateRun(request.model, outcome.fitted, spec, request.simulation, request.ship);
+    } catch (const std::exception& e) {
+      outcome.before.error = outcome.after.error = e.what();
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    outcome.cost_history = history_;
+    outcome_ = std::move(outcome);
+  }
+  end_time_.store(Now());
+  running_.store(false);
+}
+
+}  // namespace shipfit::gui
