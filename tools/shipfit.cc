@@ -15,6 +15,8 @@
 #include "commands/fill.h"
 #include "commands/fit.h"
 #include "commands/gci.h"
+#include "commands/plot.h"
+#include "commands/report.h"
 #include "commands/sensitivity.h"
 #include "commands/simulate.h"
 #include "commands/uncertainty.h"
@@ -52,6 +54,11 @@ int main(int argc, char** argv) {
   shipfit::tools::UncertaintyArgs uncertainty_args;
   shipfit::tools::RegisterUncertainty(&app, &uncertainty_args);
 
+  shipfit::tools::PlotArgs plot_args;
+  shipfit::tools::RegisterPlot(&app, &plot_args);
+  shipfit::tools::ReportArgs report_args;
+  shipfit::tools::RegisterReport(&app, &report_args);
+
   CLI11_PARSE(app, argc, argv);
   const std::string command = app.get_subcommands().front()->get_name();
   try {
@@ -65,6 +72,8 @@ int main(int argc, char** argv) {
     if (command == "validate") return shipfit::tools::RunValidate(validate_args);
     if (command == "sensitivity") return shipfit::tools::RunSensitivity(sensitivity_args);
     if (command == "uncertainty") return shipfit::tools::RunUncertainty(uncertainty_args);
+    if (command == "plot") return shipfit::tools::RunPlot(plot_args);
+    if (command == "report") return shipfit::tools::RunReport(report_args);
   } catch (const shipfit::InputError& e) {
     std::fprintf(stderr, "shipfit %s: error: %s\n", command.c_str(), e.what());
     return EXIT_FAILURE;

@@ -1,0 +1,202 @@
+#include "commands/plot.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "commands/common.h"
+#include "shipfit/analysis/manoeuvre_characteristics.h"
+#include "shipfit/coefficients/database.h"
+#include "shipfit/core/error.h"
+#include "shipfit/core/file.h"
+#include "shipfit/core/json.h"
+#include "shipfit/core/text.h"
+#include "shipfit/manoeuvres/manoeuvre.h"
+#include "shipfit/plotting/plots.h"
+#include "shipfit/trials/trajectory.h"
+
+namespace shipfit::tools {
+
+namespace {
+
+const std::vector<std::string> kKinds = {"trajectory", "history", "zigzag", "residuals", "tornado", "uncertainty"};
+
+std::vector<std::string> NameList(const std::string& text) {
+  std::vector<std::string> out;
+  for (const std::string& s : Split(text, ',')) {
+    const std::string t = Trim(s);
+    if (!t.empty()) out.push_back(t);
+  }
+  return out;
+}
+
+std::string FileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+void RequireFile(const std::string& path, const std::string& option) {
+  if (path.empty()) throw InputError(option + " is required for this kind of plot");
+  if (!std::filesystem::is_regular_file(path)) throw InputError(option + ": " + path + ": no such file");
+}
+
+}  // namespace
+
+void RegisterPlot(CLI::App* app, PlotArgs* args) {
+  CLI::App* cmd = app->add_subcommand("plot", "Draw an SVG figure: trajectory, time histories, zigzag, fit residuals, "
+                                              "sensitivity tornado or uncertainty intervals");
+  cmd->add_option("--run", args->run, "Run CSV (shipfit simulate) or any trajectory CSV");
+  cmd->add_option("--trial", args->trials, "Measured trial CSV to overlay (repeatable); residuals: measured - run");
+  cmd->add_option("--kind", args->kind, "trajectory | history | zigzag | residuals | tornado | uncertainty "
+                                        "(default: zigzag for a zigzag run, else trajectory)")
+      ->check(CLI::IsMember(kKinds));
+  cmd->add_option("--manoeuvre", args->manoeuvre, "The run's manoeuvre (default: its '# manoeuvre:' comment)");
+  cmd->add_option("--ship", args->ship, "Database FILE[#ID] for L, B and U0 when the run does not say");
+  cmd->add_option("--length", args->length, "Length L in m for the outline and the characteristics");
+  cmd->add_option("--beam", args->beam, "Beam B in m for the outline (default: the ship's B, else L/7)");
+  cmd->add_option("--outline-interval", args->outline_interval, "Seconds between ship outlines (default: automatic)");
+  cmd->add_option("--label", args->label, "Legend label of the run (default: its file name)");
+  cmd->add_option("--title", args->title, "Figure title");
+  cmd->add_option("--sensitivity", args->sensitivity, "SENS.json of shipfit sensitivity (--kind tornado)");
+  cmd->add_option("--uncertainty", args->uncertainty, "UQ.json of shipfit uncertainty (--kind uncertainty)");
+  cmd->add_option("--metrics", args->metrics, "Metrics of the tornado or uncertainty plot, NAME,NAME,...");
+  cmd->add_option("--width", args->width, "Figure width in px");
+  cmd->add_option("--out", args->out, "SVG file to write")->required();
+  cmd->footer(
+      "Example:\n  shipfit simulate --ship coefficients/mariner.xml --manoeuvre turn:35 --out turn35.csv\n"
+      "  shipfit plot --run turn35.csv --trial trials/mariner/turn35.csv --out turn35.svg\n"
+      "  shipfit plot --run turn35.csv --kind history --out turn35-history.svg\n"
+      "  shipfit plot --kind tornado --sensitivity sens.json --metrics tactical_diameter_m --out tornado.svg\n"
+      "Formats and pictures: docs/plots.md.");
+}
+
+int RunPlot(const PlotArgs& args) {
+  // ---- everything is read and checked before anything is drawn --------------------------------
+  std::string kind = args.kind;
+  if (kind == "tornado" || kind == "uncertainty") {
+    const std::string& file = kind == "tornado" ? args.sensitivity : args.uncertainty;
+    RequireFile(file, kind == "tornado" ? "--sensitivity" : "--uncertainty");
+    const Json data = Json::Parse(ReadFile(file), file);
+    plot::Figure fig(10, 10);
+    if (kind == "tornado") {
+      plot::TornadoPlotOptions o;
+      o.metrics = NameList(args.metrics);
+      o.title = args.title.empty() ? "Sensitivity of " +
+                                         (data["manoeuvre"].type() == Json::Type::kString ? data["manoeuvre"].AsString()
+                                                                                          : std::string("the manoeuvre")) +
+                                         " to \xC2\xB1" "10 % of each coefficient"
+                                   : args.title;
+      o.subtitle = FileName(file);
+      if (args.width > 0) o.width = args.width;
+      fig = plot::TornadoPlot(data, o);
+    } else {
+      plot::IntervalPlotOptions o;
+      o.metrics = NameList(args.metrics);
+      o.title = args.title.empty() ? "Monte-Carlo uncertainty of the characteristics" : args.title;
+      o.subtitle = FileName(file) + (data["samples"].type() == Json::Type::kNumber
+                                         ? ", " + FormatDouble(data["samples"].AsNumber()) + " samples"
+                                         : std::string());
+      if (args.width > 0) o.width = args.width;
+      fig = plot::IntervalPlot(data, o);
+    }
+    WriteFileAtomically(args.out, fig.ToSvg("plot-" + kind));
+    std::printf("wrote %s (%s)\n", args.out.c_str(), kind.c_str());
+    return EXIT_SUCCESS;
+  }
+
+  RequireFile(args.run, "--run");
+  const Trajectory run = ReadTrajectoryCsv(args.run);
+  std::vector<Trajectory> trials;
+  for (const std::string& f : args.trials) {
+    RequireFile(f, "--trial");
+    trials.push_back(ReadTrajectoryCsv(f));
+  }
+  const std::string spec_text = !args.manoeuvre.empty() ? args.manoeuvre : run.Comment("manoeuvre");
+  std::optional<ManoeuvreSpec> spec;
+  if (!spec_text.empty()) spec = ManoeuvreSpec::Parse(spec_text);
+  if (kind.empty()) kind = spec && spec->type == ManoeuvreType::kZigzag ? "zigzag" : "trajectory";
+
+  double length = args.length, beam = args.beam, u0 = 0.0;
+  std::string ship_name = run.Comment("ship");
+  if (!args.ship.empty()) {
+    const ShipReference ref = ParseShipReference(args.ship);
+    const Database db = ReadDatabase(ref.file);
+    const Ship& ship = db.FindShip(ref.id);
+    if (length <= 0) length = ship.Get("L").value_or(0.0);
+    if (beam <= 0) beam = ship.Get("B").value_or(0.0);
+    u0 = ship.Get("U0").value_or(0.0);
+    if (ship_name.empty()) ship_name = ship.name.empty() ? ship.id : ship.name;
+  }
+  double parsed = 0.0;
+  if (length <= 0 && ParseDouble(run.Comment("L_m"), &parsed) && parsed > 0) length = parsed;
+  if (ParseDouble(run.Comment("U0_mps"), &parsed) && parsed > 0) u0 = parsed;
+  if (!(u0 > 0) && run.Has(Channel::kU)) u0 = run[Channel::kU].front();
+  if (!(u0 > 0)) u0 = 1.0;  // only the speed ratios use it; they are not drawn
+
+  if ((kind == "trajectory" || kind == "zigzag") && !(length > 0)) {
+    throw InputError(args.run + ": the ship length is unknown (no '# L_m:' comment): give --ship FILE or --length L");
+  }
+  if (kind == "zigzag" && (!spec || spec->type != ManoeuvreType::kZigzag)) {
+    throw InputError(args.run + ": --kind zigzag needs a zigzag run (its manoeuvre is '" + spec_text +
+                     "'; give --manoeuvre zigzag:A/B)");
+  }
+  if (kind == "trajectory" && (!run.Has(Channel::kX) || !run.Has(Channel::kY))) {
+    throw InputError(args.run + ": a trajectory plot needs the x_m and y_m columns");
+  }
+  if (kind == "residuals" && trials.empty()) throw InputError("--kind residuals needs at least one --trial");
+  Json characteristics;
+  std::string text;
+  const bool want_characteristics = spec && length > 0 && kind != "residuals" &&
+                                    (spec->type == ManoeuvreType::kTurn || spec->type == ManoeuvreType::kZigzag ||
+                                     spec->type == ManoeuvreType::kPullout);
+  if (want_characteristics) characteristics = ComputeCharacteristics(run, *spec, length, u0, &text);
+
+  const std::string run_label = args.label.empty() ? FileName(args.run) : args.label;
+  std::vector<plot::TrackSeries> series;
+  series.push_back({run_label, &run, false, ""});
+  for (std::size_t i = 0; i < trials.size(); ++i) series.push_back({FileName(args.trials[i]), &trials[i], true, ""});
+  std::string title = args.title;
+  if (title.empty()) {
+    title = (ship_name.empty() ? std::string() : ship_name + ": ") + (spec ? spec->Describe() : FileName(args.run));
+  }
+  std::string subtitle = "run " + args.run;
+  for (const std::string& f : args.trials) subtitle += ", trial " + f;
+
+  plot::Figure fig(10, 10);
+  if (kind == "trajectory") {
+    plot::TrajectoryPlotOptions o;
+    o.title = title, o.subtitle = subtitle;
+    o.ship = plot::ShipOutline{length, beam};
+    o.outline_interval_s = args.outline_interval;
+    o.characteristics = want_characteristics ? &characteristics : nullptr;
+    if (args.width > 0) o.width = args.width, o.height = args.width * 9 / 10;
+    fig = plot::TrajectoryPlot(series, o);
+  } else if (kind == "history") {
+    plot::HistoryPlotOptions o;
+    o.title = title + ": time histories", o.subtitle = subtitle;
+    o.characteristics = want_characteristics ? &characteristics : nullptr;
+    if (args.width > 0) o.width = args.width;
+    fig = plot::HistoryPlot(series, o);
+  } else if (kind == "zigzag") {
+    plot::ZigzagPlotOptions o;
+    o.title = title, o.subtitle = subtitle;
+    o.characteristics = &characteristics;
+    if (args.width > 0) o.width = args.width;
+    fig = plot::ZigzagPlot(series, o);
+  } else {  // residuals
+    std::vector<plot::ResidualSeries> rs;
+    for (std::size_t i = 0; i < trials.size(); ++i) rs.push_back({FileName(args.trials[i]), &trials[i], &run, ""});
+    plot::ResidualPlotOptions o;
+    o.title = args.title.empty() ? "Residuals: measured \xE2\x88\x92 " + run_label : args.title;
+    o.subtitle = subtitle;
+    if (args.width > 0) o.width = args.width;
+    fig = plot::ResidualPlot(rs, o);
+  }
+  WriteFileAtomically(args.out, fig.ToSvg("plot-" + kind));
+  std::printf("wrote %s (%s of %s%s)\n", args.out.c_str(), kind.c_str(), args.run.c_str(),
+              trials.empty() ? "" : (", " + std::to_string(trials.size()) + " trial(s)").c_str());
+  if (kind == "trajectory" && !(beam > 0)) {
+    std::printf("note: B = L/7 = %.2f m assumed for the outline (give --beam or a ship with particular B)\n",
+                length / plot::kAssumedLengthBeamRatio);
+  }
+  return EXIT_SUCCESS;
+}
+
+}  // namespace shipfit::tools
