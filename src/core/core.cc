@@ -47,6 +47,15 @@ std::vector<std::string> Split(const std::string& text, char separator) {
   return parts;
 }
 
+std::vector<std::string> SplitNames(const std::string& text) {
+  std::vector<std::string> names;
+  for (const std::string& item : Split(text, ',')) {
+    const std::string name = Trim(item);
+    if (!name.empty()) names.push_back(name);
+  }
+  return names;
+}
+
 bool ParseDouble(const std::string& text, double* value) {
   const std::string t = Trim(text);
   if (t.empty()) return false;

@@ -33,6 +33,29 @@ double ChannelSigmas::Si(Channel c) const {
   return 1.0;
 }
 
+bool ChannelSigmas::Parse(const std::string& text, std::string* why) {
+  for (const std::string& item : SplitNames(text)) {
+    const auto eq = item.find('=');
+    double value = 0;
+    if (eq == std::string::npos || !ParseDouble(item.substr(eq + 1), &value) || !(value > 0)) {
+      *why = "'" + item + "' is not CHANNEL=POSITIVE_NUMBER";
+      return false;
+    }
+    const std::string ch = Trim(item.substr(0, eq));
+    if (ch == "psi") psi_deg = value;
+    else if (ch == "x") x = value;
+    else if (ch == "y") y = value;
+    else if (ch == "u") u = value;
+    else if (ch == "v") v = value;
+    else if (ch == "r") r_degps = value;
+    else {
+      *why = "unknown channel '" + ch + "' (psi, x, y, u, v or r)";
+      return false;
+    }
+  }
+  return true;
+}
+
 bool IdentificationOptions::IsValid(std::string* why) const {
   for (double s : {sigmas.x, sigmas.y, sigmas.psi_deg, sigmas.u, sigmas.v, sigmas.r_degps}) {
     if (!(s > 0) || !std::isfinite(s)) {

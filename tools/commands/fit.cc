@@ -61,35 +61,6 @@ namespace {
 // database gives no standard error: Clarke-type regressions scatter by tens of per cent.
 constexpr double kMissingPriorRelativeSigma = 0.3;
 
-std::vector<std::string> Names(const std::string& list) {
-  std::vector<std::string> out;
-  for (const std::string& s : Split(list, ',')) {
-    const std::string t = Trim(s);
-    if (!t.empty()) out.push_back(t);
-  }
-  return out;
-}
-
-ChannelSigmas ParseSigmas(const std::string& text) {
-  ChannelSigmas sig;
-  for (const std::string& item : Names(text)) {
-    const auto eq = item.find('=');
-    double value = 0;
-    if (eq == std::string::npos || !ParseDouble(item.substr(eq + 1), &value) || !(value > 0)) {
-      throw InputError("--sigma: '" + item + "' is not CHANNEL=POSITIVE_NUMBER");
-    }
-    const std::string ch = Trim(item.substr(0, eq));
-    if (ch == "psi") sig.psi_deg = value;
-    else if (ch == "x") sig.x = value;
-    else if (ch == "y") sig.y = value;
-    else if (ch == "u") sig.u = value;
-    else if (ch == "v") sig.v = value;
-    else if (ch == "r") sig.r_degps = value;
-    else throw InputError("--sigma: unknown channel '" + ch + "' (psi, x, y, u, v or r)");
-  }
-  return sig;
-}
-
 std::string Today() {
   std::time_t now = std::time(nullptr);
   char buf[32];
@@ -126,7 +97,7 @@ int RunFit(const FitArgs& args) {
     }
   }
   if (mode != "linear" && mode != "nonlinear" && mode != "missing") {
-    for (const std::string& name : Names(mode)) {
+    for (const std::string& name : SplitNames(mode)) {
       if (set.Find(name) == nullptr) {
         throw InputError("--free: coefficient '" + name + "' is not in set '" + set.name + "' of ship '" + ship.id +
                          "' (" + ref.file + ")");
@@ -135,7 +106,7 @@ int RunFit(const FitArgs& args) {
       free.push_back(name);
     }
   }
-  for (const std::string& name : Names(args.fixed)) {
+  for (const std::string& name : SplitNames(args.fixed)) {
     if (set.Find(name) == nullptr) throw InputError("--fixed: coefficient '" + name + "' is not in the set");
     free.erase(std::remove(free.begin(), free.end(), name), free.end());
   }
@@ -196,7 +167,8 @@ int RunFit(const FitArgs& args) {
   }
 
   IdentificationOptions options;
-  options.sigmas = ParseSigmas(args.sigma);
+  std::string why;
+  if (!options.sigmas.Parse(args.sigma, &why)) throw InputError("--sigma: " + why);
   options.max_iterations = args.max_iterations;
   options.threads = args.threads;
   options.verbose = !args.quiet;
@@ -219,7 +191,6 @@ int RunFit(const FitArgs& args) {
   } else {
     throw InputError("--shooting: '" + args.shooting + "' is not single, multiple:SEGMENT_S or auto");
   }
-  std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
 
   std::vector<Trial> trials;

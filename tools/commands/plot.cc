@@ -21,15 +21,6 @@ namespace {
 
 const std::vector<std::string> kKinds = {"trajectory", "history", "zigzag", "residuals", "tornado", "uncertainty"};
 
-std::vector<std::string> NameList(const std::string& text) {
-  std::vector<std::string> out;
-  for (const std::string& s : Split(text, ',')) {
-    const std::string t = Trim(s);
-    if (!t.empty()) out.push_back(t);
-  }
-  return out;
-}
-
 std::string FileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 void RequireFile(const std::string& path, const std::string& option) {
@@ -77,7 +68,7 @@ int RunPlot(const PlotArgs& args) {
     plot::Figure fig(10, 10);
     if (kind == "tornado") {
       plot::TornadoPlotOptions o;
-      o.metrics = NameList(args.metrics);
+      o.metrics = SplitNames(args.metrics);
       o.title = args.title.empty() ? "Sensitivity of " +
                                          (data["manoeuvre"].type() == Json::Type::kString ? data["manoeuvre"].AsString()
                                                                                           : std::string("the manoeuvre")) +
@@ -88,7 +79,7 @@ int RunPlot(const PlotArgs& args) {
       fig = plot::TornadoPlot(data, o);
     } else {
       plot::IntervalPlotOptions o;
-      o.metrics = NameList(args.metrics);
+      o.metrics = SplitNames(args.metrics);
       o.title = args.title.empty() ? "Monte-Carlo uncertainty of the characteristics" : args.title;
       o.subtitle = FileName(file) + (data["samples"].type() == Json::Type::kNumber
                                          ? ", " + FormatDouble(data["samples"].AsNumber()) + " samples"

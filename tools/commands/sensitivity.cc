@@ -20,13 +20,7 @@ namespace {
 
 // "A, B ,C" -> {"A", "B", "C"}; "all" or "" -> {} (everything).
 std::vector<std::string> NameList(const std::string& text) {
-  std::vector<std::string> out;
-  if (Trim(text) == "all") return out;
-  for (const std::string& item : Split(text, ',')) {
-    const std::string name = Trim(item);
-    if (!name.empty()) out.push_back(name);
-  }
-  return out;
+  return Trim(text) == "all" ? std::vector<std::string>() : SplitNames(text);
 }
 
 Json OptionalJson(const std::optional<double>& value) { return value ? Json(*value) : Json(); }

@@ -135,28 +135,6 @@ class Reader {
   Study* s_;
 };
 
-ChannelSigmas ParseSigmas(const Reader& r, const tinyxml2::XMLElement* e, const std::string& text) {
-  ChannelSigmas sig;
-  for (const std::string& raw : Split(text, ',')) {
-    const std::string item = Trim(raw);
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    double value = 0;
-    if (eq == std::string::npos || !ParseDouble(item.substr(eq + 1), &value) || !(value > 0)) {
-      r.Fail(e, "sigma: '" + item + "' is not CHANNEL=POSITIVE_NUMBER");
-    }
-    const std::string ch = Trim(item.substr(0, eq));
-    if (ch == "psi") sig.psi_deg = value;
-    else if (ch == "x") sig.x = value;
-    else if (ch == "y") sig.y = value;
-    else if (ch == "u") sig.u = value;
-    else if (ch == "v") sig.v = value;
-    else if (ch == "r") sig.r_degps = value;
-    else r.Fail(e, "sigma: unknown channel '" + ch + "' (psi, x, y, u, v or r)");
-  }
-  return sig;
-}
-
 bool FittedModel(const Reader& r, const tinyxml2::XMLElement* e, const std::string& text) {
   if (text.empty() || text == "database") return false;
   if (text == "fitted") return true;
@@ -374,7 +352,8 @@ Study ReadStudy(const std::string& path) {
       r.Fail(e, "shooting=\"" + f.shooting_text + "\": expected auto, single or multiple:SEGMENT_S");
     }
     f.sigma_text = r.Get(e, "sigma");
-    f.sigmas = ParseSigmas(r, e, f.sigma_text);
+    std::string why;
+    if (!f.sigmas.Parse(f.sigma_text, &why)) r.Fail(e, "sigma: " + why);
     f.prior_sigma = r.GetDouble(e, "prior_sigma", 0.0);
     if (f.prior_sigma < 0) r.Fail(e, "prior_sigma must be positive");
     if (f.prior_sigma > 0) {

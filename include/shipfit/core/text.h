@@ -16,6 +16,8 @@ std::string FormatDouble(double value);
 
 std::string Trim(const std::string& text);
 std::vector<std::string> Split(const std::string& text, char separator);
+// A comma-separated list of names: "A, B ,C" -> {"A", "B", "C"}; empty items are dropped.
+std::vector<std::string> SplitNames(const std::string& text);
 
 }  // namespace shipfit
 

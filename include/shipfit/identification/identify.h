@@ -59,6 +59,9 @@ struct ChannelSigmas {
   double x = 1.0, y = 1.0, psi_deg = 0.1, u = 0.02, v = 0.02, r_degps = 0.01;
   // Sigma of a channel in SI (m, rad, m/s, rad/s).
   double Si(Channel c) const;
+  // Parses "psi=0.1,x=1,y=1,u=0.02,v=0.02,r=0.01" (any subset; the rest keep their values).
+  // False with *why set on an unknown channel or a value that is not a positive number.
+  bool Parse(const std::string& text, std::string* why);
 };
 
 struct IdentificationOptions {
