@@ -511,6 +511,12 @@ bool Identify(const AbkowitzModel& model, const std::vector<Trial>& trials, cons
     }
     ceres::Solver::Options so;
     so.linear_solver_type = multiple ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_QR;
+    // Scaled coefficients and whitened residuals make Gauss-Newton steps good from the start: a
+    // large initial trust region takes them (5 instead of 13 iterations on BM_FitMariner8), and
+    // Levenberg-Marquardt shrinks it at once when a step fails. A step whose simulation diverges
+    // is an invalid step: allow enough of them in a row for the radius to shrink to a safe one.
+    so.initial_trust_region_radius = 1e8;
+    so.max_num_consecutive_invalid_steps = 20;
     so.max_num_iterations = options.max_iterations;
     so.num_threads = options.threads;
     so.function_tolerance = 1e-10;
