@@ -55,12 +55,16 @@ class RudderProgramme {
   }
 
   // Commanded angle at time t [rad].
+  // Commanded angle at time t [rad], including the neutral-rudder offset.
   double Command(double t) const {
     if (spec_.type == ManoeuvreType::kRudderTable) {
-      return DegToRad(InterpolateLinear(spec_.table_t, spec_.table_delta_deg, t));
+      return neutral_ + DegToRad(InterpolateLinear(spec_.table_t, spec_.table_delta_deg, t));
     }
-    return command_;
+    return neutral_ + command_;
   }
+
+  // Every order is given relative to this angle (the neutral rudder angle), 0 by default.
+  void SetNeutral(double neutral) { neutral_ = neutral; }
 
   // The next scheduled change of the command after t (table breakpoints, spiral steps).
   double NextBreakpoint(double t) const {
@@ -156,6 +160,7 @@ class RudderProgramme {
   int side_ = 1;
   int check_side_ = 1;
   double command_ = 0.0;
+  double neutral_ = 0.0;
   Event event_ = kNone;
 };
 
@@ -259,6 +264,40 @@ std::string Implausible(const Vec7& x, double approach_speed, double length) {
 
 }  // namespace
 
+bool FindNeutralRudder(const AbkowitzModel& model, const double* p, double approach_speed, double* v0,
+                       double* delta0) {
+  // Newton on (dv/dt, dr/dt) = 0 at u = U0, r = 0 in the unknowns (v, delta), with a
+  // central-difference Jacobian. Sets without asymmetry terms return (0, 0) at once.
+  double v = 0.0, d = 0.0;
+  auto residual = [&](double vv, double dd, double out[2]) {
+    double a[3];
+    model.Accelerations<double>(p, approach_speed, vv, 0.0, dd, approach_speed, a, nullptr);
+    out[0] = a[1];
+    out[1] = a[2] * model.length();  // both in m/s^2
+  };
+  const double hv = 1e-6 * approach_speed, hd = 1e-6;
+  for (int iter = 0; iter < 50; ++iter) {
+    double f[2], fvp[2], fvm[2], fdp[2], fdm[2];
+    residual(v, d, f);
+    if (std::abs(f[0]) + std::abs(f[1]) < 1e-14 * approach_speed * approach_speed / model.length()) break;
+    residual(v + hv, d, fvp);
+    residual(v - hv, d, fvm);
+    residual(v, d + hd, fdp);
+    residual(v, d - hd, fdm);
+    const double j00 = (fvp[0] - fvm[0]) / (2 * hv), j01 = (fdp[0] - fdm[0]) / (2 * hd);
+    const double j10 = (fvp[1] - fvm[1]) / (2 * hv), j11 = (fdp[1] - fdm[1]) / (2 * hd);
+    const double det = j00 * j11 - j01 * j10;
+    if (!(std::abs(det) > 0) || !std::isfinite(det)) return false;
+    v -= (j11 * f[0] - j01 * f[1]) / det;
+    d -= (-j10 * f[0] + j00 * f[1]) / det;
+    if (!std::isfinite(v) || !std::isfinite(d)) return false;
+  }
+  if (std::abs(d) > model.rudder_max()) return false;
+  *v0 = v;
+  *delta0 = d;
+  return true;
+}
+
 SimulationStatus Simulate(const AbkowitzModel& model, const ManoeuvreSpec& manoeuvre, const SimulationConfig& config,
                           Trajectory* out, const std::vector<double>* parameters) {
   std::string why;
@@ -279,7 +318,21 @@ SimulationStatus Simulate(const AbkowitzModel& model, const ManoeuvreSpec& manoe
   const double L = model.length();
   scale << u0, u0, u0 / L, L, L, 1.0, 0.1;
   Integrator<7, Rhs> integ(config.integrator, rhs, scale);
-  integ.Reset(0.0, model.ApproachState(u0));
+  ModelState<double> x0 = model.ApproachState(u0);
+  if (config.neutral_rudder) {
+    double v0 = 0.0, delta0 = 0.0;
+    if (!FindNeutralRudder(model, p, u0, &v0, &delta0)) {
+      status.reason = SimulationStatus::kDiverged;
+      status.message = "no neutral rudder angle within +-" + FormatDouble(RadToDeg(model.rudder_max())) +
+                       " deg keeps the approach straight";
+      return status;
+    }
+    x0[kV] = v0;
+    x0[kDelta] = delta0;
+    programme.SetNeutral(delta0);
+    status.neutral_rudder = delta0;
+  }
+  integ.Reset(0.0, x0);
   Recorder recorder(model, p, u0, programme, config, out);
   recorder.Record(0.0, integ.x());
 

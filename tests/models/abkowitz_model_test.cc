@@ -178,3 +178,34 @@ TEST(AbkowitzModel, MissingParticularIsNamed) {
 
 }  // namespace
 }  // namespace shipfit
+
+#include <fstream>
+
+namespace shipfit {
+namespace {
+
+// model.md "Approach and equilibrium": the MSS Mariner yaws slowly with zero rudder (Y0, N0);
+// the neutral-rudder search finds the angle that keeps it straight.
+TEST(NeutralRudder, KeepsTheMarinerStraightWhereZeroRudderYaws) {
+  const AbkowitzModel model = MarinerModel();
+  const std::string table = testing::TempDir("neutral") + "/zero.csv";
+  {
+    std::ofstream f(table);
+    f << "t_s,delta_deg\n0,0\n400,0\n";
+  }
+  SimulationConfig config;
+  config.integrator.tolerance = 1e-9;
+  Trajectory plain, neutral;
+  ASSERT_TRUE(Simulate(model, ManoeuvreSpec::Parse("rudder:" + table), config, &plain).ok());
+  config.neutral_rudder = true;
+  const SimulationStatus status = Simulate(model, ManoeuvreSpec::Parse("rudder:" + table), config, &neutral);
+  ASSERT_TRUE(status.ok()) << status.message;
+  EXPECT_GT(std::abs(RadToDeg(plain[Channel::kPsi].back())), 5.0);  // drifts off course
+  EXPECT_LT(std::abs(RadToDeg(neutral[Channel::kPsi].back())), 1e-3);
+  EXPECT_LT(std::abs(RadToDeg(status.neutral_rudder)), 5.0);
+  EXPECT_NE(status.neutral_rudder, 0.0);
+  EXPECT_NEAR(neutral[Channel::kDelta].back(), status.neutral_rudder, 1e-9);
+}
+
+}  // namespace
+}  // namespace shipfit

@@ -7,6 +7,7 @@
 #include "shipfit/analysis/manoeuvre_characteristics.h"
 #include "commands/common.h"
 #include "shipfit/coefficients/database.h"
+#include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/json.h"
@@ -66,6 +67,9 @@ void RegisterSimulate(CLI::App* app, SimulateArgs* args) {
   cmd->add_option("--sample", args->sample, "Output sample interval in s");
   cmd->add_flag("--drift-correction", args->drift_correction,
                 "Evaluate the rudder terms at the effective angle delta - beta_R (drift angle at the rudder)");
+  cmd->add_flag("--neutral-rudder", args->neutral_rudder,
+                "Start from the neutral rudder angle that keeps the approach straight (sets with Y0, N0); "
+                "rudder orders are then relative to it");
   cmd->add_option("--out", args->out, "Run CSV to write (t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,delta_deg,...)")
       ->required();
   cmd->add_option("--summary", args->summary, "Characteristics JSON to write");
@@ -93,6 +97,7 @@ int RunSimulate(const SimulateArgs& args) {
   config.approach_speed = args.speed;
   config.duration = args.duration;
   config.sample = args.sample;
+  config.neutral_rudder = args.neutral_rudder;
   std::string why;
   if (!config.IsValid(&why)) throw InputError(why);
   const double u0 = args.speed > 0 ? args.speed : model.design_speed();
@@ -113,6 +118,7 @@ int RunSimulate(const SimulateArgs& args) {
           (config.integrator.type == IntegratorType::kRk4 ? " step " + FormatDouble(args.step) + " s"
                                                           : " tolerance " + FormatDouble(args.tolerance)),
       "drift_correction: " + std::string(args.drift_correction ? "on" : "off"),
+      "neutral_rudder_deg: " + FormatDouble(RadToDeg(status.neutral_rudder)),
       "execute_times_s: " + [&] {
         std::string s;
         for (double t : status.execute_times) s += (s.empty() ? "" : " ") + FormatDouble(t);

@@ -18,6 +18,7 @@ struct SimulateArgs {
   double step = 0.05;
   double sample = 1.0;
   bool drift_correction = false;
+  bool neutral_rudder = false;
   std::string noise;       // "x=1,y=1,psi=0.1,u=0.02,v=0.02,r=0.01,delta=0.1": synthetic trial
   unsigned seed = 1;
   std::string out;

@@ -28,6 +28,9 @@ struct SimulationConfig {
   double max_duration = 20000.0;// [s] cap when the manoeuvre never completes
   bool extra_channels = true;   // delta_c, delta_eff, beta, beta_rudder, U columns
   bool store = true;            // false: only the status and event times (benchmarks)
+  // Start from the neutral rudder angle and sway that keep the approach straight (r = 0) for sets
+  // with asymmetry terms (Y0, N0); every rudder order is then given relative to that angle.
+  bool neutral_rudder = false;
   bool IsValid(std::string* why) const;
 };
 
@@ -37,9 +40,15 @@ struct SimulationStatus {
   double time = 0.0;
   std::string message;
   std::vector<double> execute_times;  // rudder orders given (s)
+  double neutral_rudder = 0.0;        // [rad] the neutral angle used (config.neutral_rudder)
   IntegratorStatistics statistics;
   bool ok() const { return reason == kManoeuvreComplete || reason == kReachedEndTime; }
 };
+
+// The rudder angle delta0 and sway speed v0 for which the straight run at U0 is an equilibrium of
+// sway and yaw (dv/dt = dr/dt = 0 at r = 0). False when no angle within the rudder limit does it.
+bool FindNeutralRudder(const AbkowitzModel& model, const double* parameters, double approach_speed, double* v0,
+                       double* delta0);
 
 // The model's parameters are used unless `parameters` is given (same length, shipfit convention).
 SimulationStatus Simulate(const AbkowitzModel& model, const ManoeuvreSpec& manoeuvre,
