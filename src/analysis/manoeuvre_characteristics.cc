@@ -1,5 +1,6 @@
 #include "shipfit/analysis/manoeuvre_characteristics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -139,7 +140,36 @@ Json ComputeCharacteristics(const Trajectory& run, const ManoeuvreSpec& spec, do
                       r_prime);
         *text += buf;
       }
-      return Json::Object().Set("hold_s", spec.spiral_hold_s).Set("steps", steps);
+      // Hysteresis (standards.md §5): the two legs (starboard to port, then back) at the same rudder
+      // angle. A course-unstable ship turns the other way on the return leg near midship: the loop's
+      // width is the range of rudder angles where the legs' yaw rates differ in sign, its height the
+      // largest difference of r' between the legs.
+      Json result = Json::Object().Set("hold_s", spec.spiral_hold_s).Set("steps", steps);
+      const std::size_t n = steps.size();
+      const std::size_t half = (spec.spiral_steps_deg.size() + 1) / 2;  // first leg: +MAX ... -MAX
+      if (n == spec.spiral_steps_deg.size()) {
+        double width_lo = 1e9, width_hi = -1e9, height = 0.0;
+        for (std::size_t i = 0; i < half; ++i) {
+          for (std::size_t j = half; j < n; ++j) {
+            if (steps[i]["rudder_deg"].AsNumber() != steps[j]["rudder_deg"].AsNumber()) continue;
+            const double a = steps[i]["r_prime"].AsNumber(), b = steps[j]["r_prime"].AsNumber();
+            height = std::max(height, std::abs(a - b));
+            if (a * b < 0) {
+              width_lo = std::min(width_lo, steps[i]["rudder_deg"].AsNumber());
+              width_hi = std::max(width_hi, steps[i]["rudder_deg"].AsNumber());
+            }
+          }
+        }
+        const double width = width_hi >= width_lo ? width_hi - width_lo : 0.0;
+        result.Set("loop_width_deg", width).Set("loop_height_r_prime", height);
+        char buf[160];
+        std::snprintf(buf, sizeof(buf), "  hysteresis loop: width %.2f deg, height %.4f in r' (%s)\n", width, height,
+                      width > 0 ? "course-unstable" : "no loop: course-stable");
+        *text += buf;
+      } else {
+        result.Set("note", "the record ends before the spiral is complete: no hysteresis loop");
+      }
+      return result;
     }
     case ManoeuvreType::kRudderTable: {
       Json j = Json::Object();

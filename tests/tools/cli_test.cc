@@ -308,3 +308,34 @@ TEST(Cli, FillThenFitMissingUsesEstimatesAsPriors) {
 
 }  // namespace
 }  // namespace shipfit
+
+namespace shipfit {
+namespace {
+
+// Direct spiral: no hysteresis for the course-stable Mariner, a loop for a course-unstable variant.
+TEST(Cli, SpiralHysteresisLoopShowsCourseInstability) {
+  const std::string dir = testing::TempDir("cli_spiral");
+  Database db = ReadDatabase(testing::SourcePath("coefficients/mariner.xml"));
+  CoefficientSet& set = db.ships[0].sets[0];
+  set.Find("Nv")->quantity = Quantity::FromValue(2.0 * set.Find("Nv")->value());  // C < 0
+  set.Find("Nr")->quantity = Quantity::FromValue(0.7 * set.Find("Nr")->value());
+  WriteDatabase(db, dir + "/unstable.xml");
+  for (const auto& [ship, unstable] : {std::pair<std::string, bool>{"coefficients/mariner.xml", false},
+                                       {dir + "/unstable.xml", true}}) {
+    const Result r = Shipfit("simulate --ship " + ship + " --manoeuvre spiral:15/400 --out " + dir +
+                                 "/sp.csv --summary " + dir + "/sp.json",
+                             dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const Json j = Json::Parse(ReadFile(dir + "/sp.json"), "sp.json");
+    EXPECT_EQ(j["steps"].size(), 29u);
+    if (unstable) {
+      EXPECT_GT(j["loop_width_deg"].AsNumber(), 0.0);
+      EXPECT_GT(j["loop_height_r_prime"].AsNumber(), 0.1);
+    } else {
+      EXPECT_EQ(j["loop_width_deg"].AsNumber(), 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace shipfit

@@ -137,7 +137,7 @@ int RunSimulate(const SimulateArgs& args) {
   }
 
   summary.Set("ship", ship.id).Set("set", set.name).Set("manoeuvre", manoeuvre.text).Set("U0_mps", u0);
-  summary.Set("integrator", args.integrator).Set("steps", static_cast<double>(status.statistics.steps));
+  summary.Set("integrator", args.integrator).Set("integrator_steps", static_cast<double>(status.statistics.steps));
   summary.Set("status", status.reason == SimulationStatus::kManoeuvreComplete ? "complete" : "end_time");
 
   // All outputs are prepared before anything is written; each file is written atomically.
