@@ -336,6 +336,111 @@ struct Stage {
   ceres::Solver::Summary summary;
 };
 
+// Covariance of the scaled coefficients (Ceres, DENSE_SVD), scaled by the residual variance, and
+// the identifiability report: the SVD of the Jacobian's coefficient columns scaled by |p_j|.
+void ReportCovarianceAndIdentifiability(ceres::Problem* problem, std::vector<double>* theta, const FreeMap& free,
+                                        std::vector<std::vector<std::array<double, kFitStates>>>* nodes,
+                                        int threads, IdentificationSummary* summary) {
+  const int nfree = static_cast<int>(free.index.size());
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.num_threads = threads;
+  ceres::Covariance covariance(co);
+  std::vector<std::pair<const double*, const double*>> blocks = {{theta->data(), theta->data()}};
+  if (covariance.Compute(blocks, problem)) {
+    Eigen::MatrixXd c_theta(nfree, nfree);
+    covariance.GetCovarianceBlock(theta->data(), theta->data(), c_theta.data());
+    Eigen::VectorXd s(nfree);
+    for (int j = 0; j < nfree; ++j) s[j] = free.scale[static_cast<std::size_t>(j)];
+    summary->covariance = s.asDiagonal() * c_theta * s.asDiagonal() * summary->residual_variance;
+    summary->covariance_ok = true;
+    summary->correlation.resize(nfree, nfree);
+    for (int a = 0; a < nfree; ++a) {
+      for (int b = 0; b < nfree; ++b) {
+        summary->correlation(a, b) =
+            summary->covariance(a, b) / std::sqrt(summary->covariance(a, a) * summary->covariance(b, b));
+      }
+      auto& e = summary->coefficients[static_cast<std::size_t>(a)];
+      e.std_error = std::sqrt(summary->covariance(a, a));
+      if (e.prior) e.posterior_prior_ratio = e.std_error / e.prior->sigma;
+    }
+  } else {
+    summary->message += (summary->message.empty() ? "" : "; ") +
+                        std::string("covariance not computable: the free coefficients are not identifiable "
+                                    "from these trials (see the weakest combination)");
+  }
+  // Identifiability: SVD of the column-scaled Jacobian of the coefficient columns.
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks = {theta->data()};
+  for (auto& nd : *nodes) {
+    for (auto& node : nd) eo.parameter_blocks.push_back(node.data());
+  }
+  eo.num_threads = threads;
+  ceres::CRSMatrix crs;
+  double cost = 0.0;
+  if (problem->Evaluate(eo, &cost, nullptr, nullptr, &crs)) {
+    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, nfree);
+    for (int row = 0; row < crs.num_rows; ++row) {
+      for (int k = crs.rows[static_cast<std::size_t>(row)]; k < crs.rows[static_cast<std::size_t>(row) + 1]; ++k) {
+        const int col = crs.cols[static_cast<std::size_t>(k)];
+        if (col < nfree) j(row, col) = crs.values[static_cast<std::size_t>(k)];
+      }
+    }
+    for (int col = 0; col < nfree; ++col) {
+      // d r / d p_j * |p_j| = d r / d theta_j * |p_j| / s_j.
+      const double pj = std::abs((*theta)[static_cast<std::size_t>(col)]);
+      const double norm = j.col(col).norm();
+      j.col(col) *= pj > 1e-12 ? pj : (norm > 0 ? 1.0 / norm : 1.0);
+    }
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeThinV);
+    summary->singular_values = svd.singularValues();
+    const double smin = svd.singularValues()(nfree - 1);
+    summary->condition_number = smin > 0 ? svd.singularValues()(0) / smin : std::numeric_limits<double>::infinity();
+    summary->weakest_combination = svd.matrixV().col(nfree - 1);
+  }
+}
+
+// The RMS residual per channel of an open-loop re-simulation from x0 (-1 where a channel is absent
+// or the simulation diverges), and optionally the re-simulated record.
+void ResidualRms(const AbkowitzModel& model, const std::vector<double>& p, const TrialSamples& samples,
+                 const std::array<double, kFitStates>& x0, std::array<double, kNumChannels>* out, Trajectory* traj) {
+  out->fill(-1.0);
+  std::vector<std::array<double, kFitStates>> states;
+  if (!Resimulate(model, p, samples, x0, &states)) return;
+  for (int s = 0; s < kFitStates; ++s) {
+    const auto& m = samples.measured[s];
+    if (m.empty()) continue;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const double e = states[i][static_cast<std::size_t>(s)] - m[i];
+      sum += e * e;
+    }
+    (*out)[static_cast<std::size_t>(kStateChannel[s])] = std::sqrt(sum / static_cast<double>(m.size()));
+  }
+  if (traj != nullptr) {
+    traj->t = samples.t;
+    for (int s = 0; s < kFitStates; ++s) {
+      auto& ch = (*traj)[kStateChannel[s]];
+      ch.clear();
+      for (const auto& st : states) ch.push_back(st[static_cast<std::size_t>(s)]);
+    }
+    (*traj)[Channel::kDelta] = samples.delta;
+  }
+}
+
+// A trial's report: its estimated initial state, the RMS before (start coefficients, guessed
+// initial state) and after (fitted, estimated initial state), and the re-simulated record.
+TrialReport ReportTrial(const AbkowitzModel& model, const std::string& file, const TrialSamples& samples,
+                        const std::array<double, kFitStates>& initial_state, const std::vector<double>& start,
+                        const std::vector<double>& fitted) {
+  TrialReport report;
+  report.file = file;
+  for (int s = 0; s < kFitStates; ++s) report.initial_state[static_cast<std::size_t>(s)] = initial_state[static_cast<std::size_t>(s)];
+  ResidualRms(model, start, samples, GuessState(samples, 0, model.design_speed()), &report.rms_before, nullptr);
+  ResidualRms(model, fitted, samples, initial_state, &report.rms_after, &report.resimulated);
+  return report;
+}
+
 }  // namespace
 
 bool Identify(const AbkowitzModel& model, const std::vector<Trial>& trials, const FitConfig& config,
@@ -634,97 +739,10 @@ bool Identify(const AbkowitzModel& model, const std::vector<Trial>& trials, cons
     summary->coefficients.push_back(e);
   }
 
-  // Covariance of the scaled coefficients, scaled by the residual variance (identification.md §9).
-  if (nfree > 0) {
-    ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
-    co.num_threads = options.threads;
-    ceres::Covariance covariance(co);
-    std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
-    if (covariance.Compute(blocks, problem.get())) {
-      Eigen::MatrixXd c_theta(nfree, nfree);
-      covariance.GetCovarianceBlock(theta.data(), theta.data(), c_theta.data());
-      Eigen::VectorXd s(nfree);
-      for (int j = 0; j < nfree; ++j) s[j] = free.scale[static_cast<std::size_t>(j)];
-      summary->covariance = s.asDiagonal() * c_theta * s.asDiagonal() * summary->residual_variance;
-      summary->covariance_ok = true;
-      summary->correlation.resize(nfree, nfree);
-      for (int a = 0; a < nfree; ++a) {
-        for (int b = 0; b < nfree; ++b) {
-          summary->correlation(a, b) =
-              summary->covariance(a, b) / std::sqrt(summary->covariance(a, a) * summary->covariance(b, b));
-        }
-        auto& e = summary->coefficients[static_cast<std::size_t>(a)];
-        e.std_error = std::sqrt(summary->covariance(a, a));
-        if (e.prior) e.posterior_prior_ratio = e.std_error / e.prior->sigma;
-      }
-    } else {
-      summary->message += (summary->message.empty() ? "" : "; ") +
-                          std::string("covariance not computable: the free coefficients are not identifiable "
-                                      "from these trials (see the weakest combination)");
-    }
-    // Identifiability: SVD of the column-scaled Jacobian of the coefficient columns.
-    ceres::Problem::EvaluateOptions eo;
-    eo.parameter_blocks = {theta.data()};
-    for (auto& nd : nodes) {
-      for (auto& node : nd) eo.parameter_blocks.push_back(node.data());
-    }
-    eo.num_threads = options.threads;
-    ceres::CRSMatrix crs;
-    double cost = 0.0;
-    if (problem->Evaluate(eo, &cost, nullptr, nullptr, &crs)) {
-      Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, nfree);
-      for (int row = 0; row < crs.num_rows; ++row) {
-        for (int k = crs.rows[static_cast<std::size_t>(row)]; k < crs.rows[static_cast<std::size_t>(row) + 1]; ++k) {
-          const int col = crs.cols[static_cast<std::size_t>(k)];
-          if (col < nfree) j(row, col) = crs.values[static_cast<std::size_t>(k)];
-        }
-      }
-      for (int col = 0; col < nfree; ++col) {
-        // d r / d p_j * |p_j| = d r / d theta_j * |p_j| / s_j.
-        const double pj = std::abs(theta[static_cast<std::size_t>(col)]);
-        const double norm = j.col(col).norm();
-        j.col(col) *= pj > 1e-12 ? pj : (norm > 0 ? 1.0 / norm : 1.0);
-      }
-      Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeThinV);
-      summary->singular_values = svd.singularValues();
-      const double smin = svd.singularValues()(nfree - 1);
-      summary->condition_number = smin > 0 ? svd.singularValues()(0) / smin : std::numeric_limits<double>::infinity();
-      summary->weakest_combination = svd.matrixV().col(nfree - 1);
-    }
-  }
-
-  // Per-trial reports: initial state, RMS before (start coefficients, guessed initial state) and
-  // after (fitted, estimated initial state), and the re-simulated record.
+  if (nfree > 0) ReportCovarianceAndIdentifiability(problem.get(), &theta, free, &nodes, options.threads, summary);
   for (std::size_t k = 0; k < trials.size(); ++k) {
-    TrialReport report;
-    report.file = trials[k].file;
-    for (int s = 0; s < kFitStates; ++s) report.initial_state[static_cast<std::size_t>(s)] = nodes[k][0][static_cast<std::size_t>(s)];
-    auto rms = [&](const std::vector<double>& p, const std::array<double, kFitStates>& x0,
-                   std::array<double, kNumChannels>* out, Trajectory* traj) {
-      out->fill(-1.0);
-      std::vector<std::array<double, kFitStates>> states;
-      if (!Resimulate(model, p, samples[k], x0, &states)) return;
-      for (int s = 0; s < kFitStates; ++s) {
-        const auto& m = samples[k].measured[s];
-        if (m.empty()) continue;
-        double sum = 0.0;
-        for (std::size_t i = 0; i < m.size(); ++i) sum += (states[i][static_cast<std::size_t>(s)] - m[i]) * (states[i][static_cast<std::size_t>(s)] - m[i]);
-        (*out)[static_cast<std::size_t>(kStateChannel[s])] = std::sqrt(sum / static_cast<double>(m.size()));
-      }
-      if (traj != nullptr) {
-        traj->t = samples[k].t;
-        for (int s = 0; s < kFitStates; ++s) {
-          auto& ch = (*traj)[kStateChannel[s]];
-          ch.clear();
-          for (const auto& st : states) ch.push_back(st[static_cast<std::size_t>(s)]);
-        }
-        (*traj)[Channel::kDelta] = samples[k].delta;
-      }
-    };
-    rms(start_parameters, GuessState(samples[k], 0, model.design_speed()), &report.rms_before, nullptr);
-    rms(*parameters, report.initial_state, &report.rms_after, &report.resimulated);
-    summary->trials.push_back(std::move(report));
+    summary->trials.push_back(
+        ReportTrial(model, trials[k].file, samples[k], nodes[k][0], start_parameters, *parameters));
   }
   summary->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return summary->converged;
