@@ -289,3 +289,37 @@ TEST(Regression, NeedsVelocitiesOrPositionsAndHeading) {
 
 }  // namespace
 }  // namespace shipfit
+
+#include <fstream>
+
+#include "test_utilities/test_paths.h"
+
+namespace shipfit {
+namespace {
+
+// identification.md §14: a coefficient the trials do not excite (Yd with the rudder held at
+// midship) makes the covariance uncomputable, and the weakest combination names it.
+TEST(Identify, UnexcitedCoefficientIsReportedNotIdentifiable) {
+  Mariner m;
+  const std::string table = testing::TempDir("unexcited") + "/zero.csv";
+  {
+    std::ofstream f(table);
+    f << "t_s,delta_deg\n0,0\n300,0\n";
+  }
+  // The Mariner yaws slowly with zero rudder (asymmetry terms), which excites Nv and Nr.
+  std::vector<Trial> trials = {SyntheticTrial(m.model, m.model.parameters(), "rudder:" + table, 300, kNoise, 31)};
+  FitConfig config;
+  config.free = {"Nr", "Yd"};
+  IdentificationOptions options;
+  options.verbose = false;
+  std::vector<double> p = m.model.parameters();
+  IdentificationSummary summary;
+  Identify(m.model, trials, config, options, &p, &summary);
+  EXPECT_FALSE(summary.covariance_ok);
+  EXPECT_NE(summary.message.find("not identifiable"), std::string::npos) << summary.message;
+  ASSERT_EQ(summary.weakest_combination.size(), 2);
+  EXPECT_GT(std::abs(summary.weakest_combination[1]), 0.99);  // Yd
+}
+
+}  // namespace
+}  // namespace shipfit
