@@ -323,3 +323,29 @@ TEST(Identify, UnexcitedCoefficientIsReportedNotIdentifiable) {
 
 }  // namespace
 }  // namespace shipfit
+
+namespace shipfit {
+namespace {
+
+TEST(Identify, CoefficientEndingOnABoundIsReportedAtBound) {
+  Mariner m;
+  std::vector<double> truth = m.model.parameters();
+  const std::size_t nr = static_cast<std::size_t>(m.model.IndexOf("Nr"));
+  truth[nr] *= 0.85;  // -0.00141: outside the bound below
+  std::vector<Trial> trials = {SyntheticTrial(m.model, truth, "zigzag:20/20", 300, kNoise, 32)};
+  FitConfig config;
+  config.free = {"Nr", "Nd"};
+  config.bounds["Nr"] = {-0.00170, -0.00160};
+  IdentificationOptions options;
+  options.verbose = false;
+  std::vector<double> p = m.model.parameters();
+  IdentificationSummary summary;
+  Identify(m.model, trials, config, options, &p, &summary);
+  ASSERT_EQ(summary.coefficients.size(), 2u);
+  EXPECT_TRUE(summary.coefficients[0].at_bound);
+  EXPECT_NEAR(p[nr], -0.00160, 1e-12);
+  EXPECT_FALSE(summary.coefficients[1].at_bound);
+}
+
+}  // namespace
+}  // namespace shipfit
