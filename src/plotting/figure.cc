@@ -398,6 +398,42 @@ void DrawLegend(const Axes& axes, const Mapping& m, Writer* w) {
   w->out += "</g>\n";
 }
 
+// Douglas-Peucker: drops the points of a polyline that lie within `tolerance` px of the line
+// through the points kept, so a 1 s record of a 20-minute run does not write thousands of
+// invisible vertices. The end points are always kept.
+std::vector<std::pair<double, double>> Simplify(const std::vector<std::pair<double, double>>& p, double tolerance) {
+  if (p.size() < 3) return p;
+  std::vector<char> keep(p.size(), 0);
+  keep.front() = keep.back() = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> stack = {{0, p.size() - 1}};
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const double dx = p[b].first - p[a].first, dy = p[b].second - p[a].second;
+    const double len = std::hypot(dx, dy);
+    double worst = -1.0;
+    std::size_t index = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const double ex = p[i].first - p[a].first, ey = p[i].second - p[a].second;
+      const double d = len > 0 ? std::abs(dx * ey - dy * ex) / len : std::hypot(ex, ey);
+      if (d > worst) {
+        worst = d;
+        index = i;
+      }
+    }
+    if (worst > tolerance) {
+      keep[index] = 1;
+      stack.emplace_back(a, index);
+      stack.emplace_back(index, b);
+    }
+  }
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (keep[i]) out.push_back(p[i]);
+  }
+  return out;
+}
+
 // The polyline pieces of a line (split at non-finite points), in px.
 std::vector<std::vector<std::pair<double, double>>> Pieces(const AxesItem& it, const Mapping& m) {
   std::vector<std::vector<std::pair<double, double>>> pieces(1);
@@ -420,8 +456,9 @@ void DrawItem(const AxesItem& it, const Mapping& m, Writer* w) {
       out += "<g" + ClassAttr("series", it.css_class) + AttrList(it.attributes) +
              (it.label.empty() ? "" : Attr("data-label", it.label)) + ">\n";
       if (it.line.width > 0) {
-        for (const auto& piece : Pieces(it, m)) {
-          if (piece.size() < 2) continue;
+        for (const auto& full : Pieces(it, m)) {
+          if (full.size() < 2) continue;
+          const std::vector<std::pair<double, double>> piece = Simplify(full, 0.1);
           out += "<polyline fill=\"none\"" + StrokeAttrs(it.line) + " stroke-linejoin=\"round\" points=\"";
           for (std::size_t i = 0; i < piece.size(); ++i) out += (i ? " " : "") + Px(piece[i].first) + "," + Px(piece[i].second);
           out += "\"/>\n";
