@@ -49,21 +49,33 @@ Trial SyntheticTrial(const AbkowitzModel& model, const std::vector<double>& p, c
 const std::array<double, 6> kNoise = {1.0, 1.0, DegToRad(0.1), 0.02, 0.02, DegToRad(0.01)};
 const std::vector<std::string> kEight = {"Yv", "Yr", "Nv", "Nr", "Yd", "Nd", "Xuu", "Yvvv"};
 
-TEST(Identify, RecoversPerturbedMarinerFromNoisyTrials) {
-  Mariner m;
-  std::vector<double> truth = m.model.parameters();
-  // Truth: the Mariner with 8 derivatives changed by up to 15 %.
+// Truth of the eight-derivative tests: the Mariner with kEight changed by up to 15 %.
+std::vector<double> PerturbedEight(const AbkowitzModel& model) {
+  std::vector<double> truth = model.parameters();
   const double changes[] = {1.10, 0.90, 1.12, 0.92, 1.08, 0.95, 1.15, 0.88};
-  for (std::size_t k = 0; k < kEight.size(); ++k) truth[static_cast<std::size_t>(m.model.IndexOf(kEight[k]))] *= changes[k];
-  std::vector<Trial> trials = {SyntheticTrial(m.model, truth, "turn:35", 600, kNoise, 1),
-                               SyntheticTrial(m.model, truth, "zigzag:20/20", 600, kNoise, 2)};
+  for (std::size_t k = 0; k < kEight.size(); ++k) truth[static_cast<std::size_t>(model.IndexOf(kEight[k]))] *= changes[k];
+  return truth;
+}
+
+// Fits kEight to a 600 s turn and a 600 s 20/20 zigzag of `truth` from the published values.
+bool FitEight(const AbkowitzModel& model, const std::vector<double>& truth, unsigned seed, std::vector<double>* p,
+              IdentificationSummary* summary) {
+  const std::vector<Trial> trials = {SyntheticTrial(model, truth, "turn:35", 600, kNoise, seed),
+                                     SyntheticTrial(model, truth, "zigzag:20/20", 600, kNoise, seed + 1)};
   FitConfig config;
   config.free = kEight;
   IdentificationOptions options;
   options.verbose = false;
-  std::vector<double> p = m.model.parameters();
+  *p = model.parameters();
+  return Identify(model, trials, config, options, p, summary);
+}
+
+TEST(Identify, RecoversPerturbedMarinerFromNoisyTrials) {
+  Mariner m;
+  const std::vector<double> truth = PerturbedEight(m.model);
+  std::vector<double> p;
   IdentificationSummary summary;
-  ASSERT_TRUE(Identify(m.model, trials, config, options, &p, &summary)) << summary.BriefReport();
+  ASSERT_TRUE(FitEight(m.model, truth, 1, &p, &summary)) << summary.BriefReport();
   ASSERT_TRUE(summary.covariance_ok);
   for (const auto& e : summary.coefficients) {
     const double t = truth[static_cast<std::size_t>(e.index)];
@@ -134,18 +146,10 @@ TEST(Identify, FitsFromPositionsAndHeadingOnly) {
 
 TEST(Identify, HeldOutManoeuvreIsPredicted) {
   Mariner m;
-  std::vector<double> truth = m.model.parameters();
-  const double changes[] = {1.10, 0.90, 1.12, 0.92, 1.08, 0.95, 1.15, 0.88};
-  for (std::size_t k = 0; k < kEight.size(); ++k) truth[static_cast<std::size_t>(m.model.IndexOf(kEight[k]))] *= changes[k];
-  std::vector<Trial> trials = {SyntheticTrial(m.model, truth, "turn:35", 600, kNoise, 6),
-                               SyntheticTrial(m.model, truth, "zigzag:20/20", 600, kNoise, 7)};
-  FitConfig config;
-  config.free = kEight;
-  IdentificationOptions options;
-  options.verbose = false;
-  std::vector<double> p = m.model.parameters();
+  std::vector<double> truth = PerturbedEight(m.model);
+  std::vector<double> p;
   IdentificationSummary summary;
-  ASSERT_TRUE(Identify(m.model, trials, config, options, &p, &summary));
+  ASSERT_TRUE(FitEight(m.model, truth, 6, &p, &summary)) << summary.BriefReport();
   // Held out: a 10/10 zigzag, compared noise-free with the truth.
   SimulationConfig sim;
   sim.integrator.tolerance = 1e-9;
