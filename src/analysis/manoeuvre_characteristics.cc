@@ -182,6 +182,19 @@ Json ComputeCharacteristics(const Trajectory& run, const ManoeuvreSpec& spec, do
   return Json::Object();
 }
 
+bool IsValidForCharacteristics(const SimulationConfig& simulation, std::string* why) {
+  if (!simulation.store) {
+    *why = "the simulation must store its samples (the characteristics are computed from them)";
+    return false;
+  }
+  std::string sim_why;
+  if (!simulation.IsValid(&sim_why)) {
+    *why = "simulation settings: " + sim_why;
+    return false;
+  }
+  return true;
+}
+
 std::map<std::string, double> NumericMetrics(const Json& characteristics) {
   std::map<std::string, double> out;
   for (const auto& [key, value] : characteristics.members()) {

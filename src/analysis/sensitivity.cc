@@ -258,16 +258,7 @@ bool SensitivityOptions::IsValid(std::string* why) const {
     *why = "the number of threads must not be negative";
     return false;
   }
-  if (!simulation.store) {
-    *why = "the simulation must store its samples (the characteristics are computed from them)";
-    return false;
-  }
-  std::string sim_why;
-  if (!simulation.IsValid(&sim_why)) {
-    *why = "simulation settings: " + sim_why;
-    return false;
-  }
-  return true;
+  return IsValidForCharacteristics(simulation, why);
 }
 
 void ComputeSensitivity(const AbkowitzModel& model, const ManoeuvreSpec& spec, const SensitivityOptions& options,

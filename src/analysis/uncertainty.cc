@@ -355,16 +355,7 @@ bool UncertaintyOptions::IsValid(std::string* why) const {
     *why = "the number of threads must not be negative";
     return false;
   }
-  if (!simulation.store) {
-    *why = "the simulation must store its samples (the characteristics are computed from them)";
-    return false;
-  }
-  std::string sim_why;
-  if (!simulation.IsValid(&sim_why)) {
-    *why = "simulation settings: " + sim_why;
-    return false;
-  }
-  return true;
+  return IsValidForCharacteristics(simulation, why);
 }
 
 double Quantile(const std::vector<double>& sorted, double q) {

@@ -14,6 +14,7 @@
 
 #include "shipfit/core/json.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
+#include "shipfit/manoeuvres/simulate.h"
 #include "shipfit/trials/trajectory.h"
 
 namespace shipfit {
@@ -26,6 +27,10 @@ Json ComputeCharacteristics(const Trajectory& run, const ManoeuvreSpec& spec, do
 // Every numeric top-level value of a characteristics JSON; numeric arrays become key_1, key_2, ...
 // (e.g. overshoots_deg_1). Values not reached (null) are absent.
 std::map<std::string, double> NumericMetrics(const Json& characteristics);
+
+// Settings of the simulations whose characteristics an analysis computes: valid, and storing its
+// samples (the characteristics are computed from them). False with *why set otherwise.
+bool IsValidForCharacteristics(const SimulationConfig& simulation, std::string* why);
 
 }  // namespace shipfit
 
