@@ -1,13 +1,15 @@
-// Private helpers shared by the characteristics sources: number formatting for messages and
-// the JSON encodings of optional values. Not installed.
+// Private helpers shared by the characteristics sources: number formatting for messages, the
+// JSON encodings of optional values and the common input checks. Not installed.
 #ifndef SHIPFIT_CHARACTERISTICS_REPORT_HELPERS_H_
 #define SHIPFIT_CHARACTERISTICS_REPORT_HELPERS_H_
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "shipfit/core/error.h"
 #include "shipfit/core/json.h"
 
 namespace shipfit::internal {
@@ -36,6 +38,19 @@ inline Json StringsToJson(const std::vector<std::string>& strings) {
 }
 
 inline const char* SideName(int side) { return side > 0 ? "starboard" : "port"; }
+
+// Input checks shared by the characteristics: @throws InputError "<context>: ...".
+inline void RequireSide(int side, const char* context) {
+  if (side != 1 && side != -1) {
+    throw InputError(std::string(context) + ": side must be +1 (starboard) or -1 (port), got " +
+                     std::to_string(side));
+  }
+}
+inline void RequirePositive(double x, const char* what, const char* context) {
+  if (!(x > 0.0) || !std::isfinite(x)) {
+    throw InputError(std::string(context) + ": " + what + " must be finite and > 0, got " + FormatNumber(x));
+  }
+}
 
 }  // namespace shipfit::internal
 

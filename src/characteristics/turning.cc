@@ -14,6 +14,8 @@ namespace shipfit {
 namespace {
 
 using internal::FormatNumber;
+using internal::RequirePositive;
+using internal::RequireSide;
 
 constexpr char kContext[] = "turning circle";
 // Gauss-Newton iterations of the geometric circle fit (it converges in a few from the algebraic
@@ -71,18 +73,10 @@ std::optional<double> FitCircleDiameter(const std::vector<double>& x, const std:
 }
 
 void ValidateInput(const TurningInput& input) {
-  if (input.side != 1 && input.side != -1) {
-    throw InputError(std::string(kContext) + ": side must be +1 (starboard) or -1 (port), got " +
-                     std::to_string(input.side));
-  }
-  const auto require_positive = [](double x, const char* what) {
-    if (!(x > 0.0) || !std::isfinite(x)) {
-      throw InputError(std::string(kContext) + ": " + what + " must be finite and > 0, got " + FormatNumber(x));
-    }
-  };
-  require_positive(input.length, "length L");
-  require_positive(input.approach_speed, "approach speed U0");
-  require_positive(input.rudder_deg, "rudder angle");
+  RequireSide(input.side, kContext);
+  RequirePositive(input.length, "length L", kContext);
+  RequirePositive(input.approach_speed, "approach speed U0", kContext);
+  RequirePositive(input.rudder_deg, "rudder angle", kContext);
 }
 
 // The steady window in record time, see TurningOptions.

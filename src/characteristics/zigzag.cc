@@ -11,23 +11,17 @@ namespace shipfit {
 namespace {
 
 using internal::FormatNumber;
+using internal::RequirePositive;
+using internal::RequireSide;
 
 constexpr char kContext[] = "zigzag";
 
 void ValidateInput(const ZigzagInput& input) {
-  if (input.side != 1 && input.side != -1) {
-    throw InputError(std::string(kContext) + ": side must be +1 (starboard) or -1 (port), got " +
-                     std::to_string(input.side));
-  }
-  const auto require_positive = [](double x, const char* what) {
-    if (!(x > 0.0) || !std::isfinite(x)) {
-      throw InputError(std::string(kContext) + ": " + what + " must be finite and > 0, got " + FormatNumber(x));
-    }
-  };
-  require_positive(input.rudder_deg, "rudder angle");
-  require_positive(input.check_heading_deg, "check heading psi_c");
-  require_positive(input.length, "length L");
-  require_positive(input.approach_speed, "approach speed U0");
+  RequireSide(input.side, kContext);
+  RequirePositive(input.rudder_deg, "rudder angle", kContext);
+  RequirePositive(input.check_heading_deg, "check heading psi_c", kContext);
+  RequirePositive(input.length, "length L", kContext);
+  RequirePositive(input.approach_speed, "approach speed U0", kContext);
 }
 
 std::string ZigzagName(const ZigzagInput& input) {
