@@ -53,26 +53,9 @@ if(TARGET shipfit_manoeuvres)
   shipfit_add_fuzzer(manoeuvre_spec SOURCES fuzz_manoeuvre_spec.cc DEPS shipfit::manoeuvres)
 endif()
 
-# The study reader lives in the tool (tools/commands/study.cc): compiled in here with its helper.
-set(study_deps tinyxml2::tinyxml2 Ceres::ceres Threads::Threads)
-set(study_ok ON)
-foreach(module trials manoeuvres identification models)
-  if(TARGET shipfit_${module})
-    list(APPEND study_deps shipfit::${module})
-  else()
-    set(study_ok OFF)
-  endif()
-endforeach()
-foreach(module characteristics analysis estimation plotting verification)
-  if(TARGET shipfit_${module})
-    list(APPEND study_deps shipfit::${module})
-  endif()
-endforeach()
-if(study_ok)
-  shipfit_add_fuzzer(study
-    SOURCES fuzz_study.cc ${PROJECT_SOURCE_DIR}/tools/commands/study.cc ${PROJECT_SOURCE_DIR}/tools/commands/common.cc
-    INCLUDES ${PROJECT_SOURCE_DIR}/tools
-    DEPS ${study_deps})
+# The study reader (shipfit/workflows/study.h).
+if(TARGET shipfit_workflows)
+  shipfit_add_fuzzer(study SOURCES fuzz_study.cc DEPS shipfit::workflows)
 endif()
 
 # The scenario reader of the desktop application (gui/scenario.h), when it is built.

@@ -1,12 +1,12 @@
-// ReadStudy (tools/commands/study.h) on any bytes, written to study.xml in a private folder (the
+// ReadStudy (shipfit/workflows/study.h) on any bytes, written to study.xml in a private folder (the
 // study's folder, where its relative names are looked up first) that holds the files a study may name (mariner.xml, truth.xml, two trials, a rudder table). Inputs
 // that might name a device or a pipe are skipped (fuzz_util.h).
 #include <cstdint>
 #include <string>
 
-#include "commands/study.h"
 #include "fuzz_util.h"
 #include "shipfit/core/error.h"
+#include "shipfit/workflows/study.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace shipfit;
@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (fuzz::MayNameSpecialFiles(text)) return 0;
   fuzz::Put(study, text);
   try {
-    const tools::Study s = tools::ReadStudy(study);
+    const Study s = ReadStudy(study);
     (void)s.set();
   } catch (const InputError&) {
   }

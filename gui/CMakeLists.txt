@@ -30,7 +30,7 @@ add_library(shipfit_gui STATIC
   panel_fit.cc
   screenshot.cc)
 target_include_directories(shipfit_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shipfit_gui PUBLIC shipfit::analysis shipfit::identification PkgConfig::IMGUI PkgConfig::GLFW
+target_link_libraries(shipfit_gui PUBLIC shipfit::workflows shipfit::analysis shipfit::identification PkgConfig::IMGUI PkgConfig::GLFW
                       OpenGL::GL Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(shipfit_gui PRIVATE -Wall -Wextra)
 

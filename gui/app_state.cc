@@ -24,12 +24,6 @@ constexpr const char* kEditMarkerAlone = "edited in shipfit-gui ";
 // The outline of a ship without a beam particular: L/B = 7, a typical cargo-ship proportion.
 constexpr double kAssumedLengthBeamRatio = 7.0;
 
-std::string Printf(const char* format, double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, value);
-  return buf;
-}
-
 bool SameQuantity(const std::optional<Quantity>& a, const std::optional<Quantity>& b) {
   if (a.has_value() != b.has_value()) return false;
   return !a || (a->text == b->text && a->value == b->value);
@@ -381,23 +375,11 @@ bool AppState::ApplyFittedValues(std::uint64_t database_generation, const std::s
       return false;
     }
   }
-  std::string files;
-  for (const std::string& f : trials) files += (files.empty() ? "" : " ") + f;
-  const std::string today = TodayIso();
-  for (const FittedValue& v : values) {
-    Coefficient* c = cs->Find(v.name);
-    // As `shipfit fit` writes them: 7 significant digits, standard error to 3.
-    c->quantity = Quantity{Printf("%.7g", v.value), 0.0};
-    ParseDouble(c->quantity.text, &c->quantity.value);
-    if (v.std_error >= 0) {
-      c->std_error = Quantity{Printf("%.3g", v.std_error), 0.0};
-      ParseDouble(c->std_error->text, &c->std_error->value);
-    }
-    c->provenance = Provenance::kFitted;
-    c->date = today;
-    c->source = "shipfit-gui fit to " + files;
-    hand_edited_.erase(EditKey(ship_id, set_name, v.name));
-  }
+  // As `shipfit fit` writes them (7 significant digits, standard error to 3): the library's write-back.
+  WriteBackOptions options;
+  options.source = FitSource("shipfit-gui", trials);
+  WriteBack(values, options, cs);
+  for (const FittedValue& v : values) hand_edited_.erase(EditKey(ship_id, set_name, v.name));
   if (ship_id == ship_id_ && set_name == set_name_) {
     model_dirty_ = true;
     Changed();
@@ -707,13 +689,6 @@ std::string FormatValue(double value) {
   return buf;
 }
 
-std::string TodayIso() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof(buf), "%Y-%m-%d", &tm);
-  return buf;
-}
+std::string TodayIso() { return TodayUtc(); }
 
 }  // namespace shipfit::gui

@@ -43,6 +43,7 @@
 #include "shipfit/manoeuvres/simulate.h"
 #include "shipfit/models/model.h"
 #include "shipfit/trials/trajectory.h"
+#include "shipfit/workflows/write_back.h"
 
 namespace shipfit::gui {
 
@@ -135,14 +136,9 @@ struct TrialOverlay {
   std::string characteristics_error;
 };
 
-// Fitted values to write into a set (from a finished fit).
-struct FittedValue {
-  std::string name;
-  double start = 0.0;        // stored convention, the value the fit started from
-  double value = 0.0;        // stored convention
-  double std_error = -1.0;   // < 0: not available
-  bool at_bound = false;
-};
+// Fitted values to write into a set (from a finished fit), in the stored convention: the library's
+// FittedCoefficient (workflows/write_back.h).
+using FittedValue = FittedCoefficient;
 
 class AppState {
  public:

@@ -3,7 +3,9 @@
 #include <chrono>
 #include <exception>
 
+#include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
+#include "shipfit/workflows/fit.h"
 
 namespace shipfit::gui {
 
@@ -16,12 +18,12 @@ double Now() {
 }  // namespace
 
 std::set<std::string> FitSetup::Preset(const CoefficientSet& set, bool linear) {
-  std::set<std::string> free;
-  for (const Coefficient& c : set.coefficients) {
-    if (c.term.IsAcceleration()) continue;
-    if ((linear && c.term.Degree() == 1) || (!linear && c.term.Degree() >= 2)) free.insert(c.name);
+  try {
+    const std::vector<std::string> free = SelectFreeCoefficients(set, linear ? "linear" : "nonlinear", "");
+    return std::set<std::string>(free.begin(), free.end());
+  } catch (const InputError&) {
+    return {};  // the set has no such coefficient: nothing ticked
   }
-  return free;
 }
 
 FitJob::~FitJob() {
@@ -152,15 +154,7 @@ void FitJob::Run(Request request, FitOutcome outcome) {
   }
   outcome.cancelled = cancel_.load();
   if (outcome.ok) {
-    for (const CoefficientEstimate& e : outcome.summary.coefficients) {
-      FittedValue v;
-      v.name = e.name;
-      v.start = e.start * request.model->ConventionSign(e.index);
-      v.value = e.value * request.model->ConventionSign(e.index);
-      v.std_error = e.std_error;
-      v.at_bound = e.at_bound;
-      outcome.values.push_back(v);
-    }
+    outcome.values = FittedCoefficients(*request.model, outcome.summary);
     // Before/after comparison on the first trial's manoeuvre.
     try {
       const std::string text = Trim(request.trials.front().data.Comment("manoeuvre"));

@@ -40,8 +40,8 @@ struct FitSetup {
   double segment_length = 60.0;          // [s], multiple shooting
   int max_iterations = 100;
 
-  // The free set of `shipfit fit --free linear|nonlinear`: hydrodynamic (not acceleration)
-  // coefficients of degree 1, or of degree >= 2.
+  // The free set of `shipfit fit --free linear|nonlinear` (SelectFreeCoefficients): hydrodynamic
+  // (not acceleration, not wind) coefficients of degree 1, or of degree >= 2; empty when none.
   static std::set<std::string> Preset(const CoefficientSet& set, bool linear);
 };
 

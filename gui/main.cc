@@ -38,6 +38,75 @@ bool ParseSize(const std::string& text, int* width, int* height) {
          *width <= 8192 && *height <= 8192;
 }
 
+// GLFW, an OpenGL 3.3 core window of width x height (fixed size and no vsync for a scenario) and
+// Dear ImGui on it; nullptr after a one-line error.
+GLFWwindow* OpenWindow(int width, int height, bool scripted) {
+  glfwSetErrorCallback(GlfwError);
+  if (!glfwInit()) {
+    std::fprintf(stderr, "shipfit-gui: error: cannot initialise GLFW (no display? try xvfb-run -a)\n");
+    return nullptr;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  if (scripted) glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+  GLFWwindow* window = glfwCreateWindow(width, height, "shipfit-gui", nullptr, nullptr);
+  if (window == nullptr) {
+    std::fprintf(stderr, "shipfit-gui: error: cannot open an OpenGL 3.3 core window\n");
+    glfwTerminate();
+    return nullptr;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(scripted ? 0 : 1);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the working directory
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  return window;
+}
+
+// Builds, renders and presents one frame; a scenario's capture is saved between rendering and
+// presenting, and its frame timings are reported after.
+void DrawAndPresent(GLFWwindow* window, const ImVec4& background, std::chrono::steady_clock::time_point frame_start,
+                    shipfit::gui::Session* session, shipfit::gui::ScenarioRunner* runner) {
+  session->BeginFrame();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  shipfit::gui::DrawFrame(session);
+  ImGui::Render();
+  const auto built = std::chrono::steady_clock::now();
+  int fb_width = 0, fb_height = 0;
+  glfwGetFramebufferSize(window, &fb_width, &fb_height);
+  glViewport(0, 0, fb_width, fb_height);
+  glClearColor(background.x, background.y, background.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  const auto rendered = std::chrono::steady_clock::now();
+  if (runner != nullptr && !runner->capture_path().empty()) {
+    std::string error;
+    const bool ok = shipfit::gui::SaveFramebufferPng(fb_width, fb_height, runner->capture_path(), &error);
+    runner->Captured(ok, error, fb_width, fb_height);
+  }
+  const auto captured = std::chrono::steady_clock::now();
+  glfwSwapBuffers(window);
+  if (runner != nullptr) {
+    glFinish();  // count the rendering itself in the frame time
+    const auto end = std::chrono::steady_clock::now();
+    using Seconds = std::chrono::duration<double>;
+    shipfit::gui::FrameTiming timing;
+    timing.total = Seconds(end - frame_start).count();
+    timing.build = Seconds(built - frame_start).count();
+    timing.render = Seconds(rendered - built).count();
+    timing.present = Seconds(end - captured).count();
+    runner->AfterFrame(timing);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -80,32 +149,9 @@ int main(int argc, char** argv) {
   }
   google::InitGoogleLogging(argv[0]);  // Ceres (the fit) logs through glog
 
-  glfwSetErrorCallback(GlfwError);
-  if (!glfwInit()) {
-    std::fprintf(stderr, "shipfit-gui: error: cannot initialise GLFW (no display? try xvfb-run -a)\n");
-    return EXIT_FAILURE;
-  }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  if (scenario) glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
-  GLFWwindow* window = glfwCreateWindow(width, height, "shipfit-gui", nullptr, nullptr);
-  if (window == nullptr) {
-    std::fprintf(stderr, "shipfit-gui: error: cannot open an OpenGL 3.3 core window\n");
-    glfwTerminate();
-    return EXIT_FAILURE;
-  }
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(scenario ? 0 : 1);
-
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the working directory
-  ImGui::StyleColorsDark();
+  GLFWwindow* window = OpenWindow(width, height, scenario != nullptr);
+  if (window == nullptr) return EXIT_FAILURE;
   const ImVec4 kBackground = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];  // the main window's, drawn by glClear
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
 
   auto session = std::make_unique<Session>();
   const bool scripted = scenario != nullptr;
@@ -146,38 +192,7 @@ int main(int argc, char** argv) {
     if (session->ui.quit) break;
     if (runner && !runner->BeforeFrame()) break;
 
-    session->BeginFrame();
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    shipfit::gui::DrawFrame(session.get());
-    ImGui::Render();
-    const auto built = std::chrono::steady_clock::now();
-    int fb_width = 0, fb_height = 0;
-    glfwGetFramebufferSize(window, &fb_width, &fb_height);
-    glViewport(0, 0, fb_width, fb_height);
-    glClearColor(kBackground.x, kBackground.y, kBackground.z, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    const auto rendered = std::chrono::steady_clock::now();
-    if (runner && !runner->capture_path().empty()) {
-      std::string error;
-      const bool ok = shipfit::gui::SaveFramebufferPng(fb_width, fb_height, runner->capture_path(), &error);
-      runner->Captured(ok, error, fb_width, fb_height);
-    }
-    const auto captured = std::chrono::steady_clock::now();
-    glfwSwapBuffers(window);
-    if (runner) {
-      glFinish();  // count the rendering itself in the frame time
-      const auto end = std::chrono::steady_clock::now();
-      using Seconds = std::chrono::duration<double>;
-      shipfit::gui::FrameTiming timing;
-      timing.total = Seconds(end - frame_start).count();
-      timing.build = Seconds(built - frame_start).count();
-      timing.render = Seconds(rendered - built).count();
-      timing.present = Seconds(end - captured).count();
-      runner->AfterFrame(timing);
-    }
+    DrawAndPresent(window, kBackground, frame_start, session.get(), runner.get());
   }
 
   // In scenario mode a --database that does not open fails the run like a failed step.

@@ -110,7 +110,7 @@ void DrawOutcome(Session* s) {
   const ImVec4 colour = o.cancelled ? ImVec4(1.0f, 0.8f, 0.3f, 1.0f)
                                     : ImGui::ColorConvertU32ToFloat4(sum.converged ? kColourPass : kColourFail);
   ImGui::TextColored(colour, "%s: %s", o.cancelled ? "cancelled" : (sum.converged ? "converged" : "not converged"),
-                     sum.termination.c_str());
+                     EnumToString(kIdentificationTerminationTable, sum.termination).c_str());
   ImGui::SameLine();
   ImGui::TextDisabled("%s", sum.shooting.c_str());
   ImGui::PushTextWrapPos(0.0f);

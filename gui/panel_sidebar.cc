@@ -151,6 +151,67 @@ void DrawModel(Session* s) {
   }
 }
 
+// The parameters of the manoeuvre type chosen (rudder and check angles and side, the spiral's
+// largest angle and hold, the rudder table file); true when one changed.
+bool DrawManoeuvreParameters(ManoeuvreInput* in) {
+  bool changed = false;
+  float angle = static_cast<float>(in->rudder_deg);
+  float check = static_cast<float>(in->check_deg);
+  switch (in->type) {
+    case ManoeuvreType::kTurn:
+    case ManoeuvreType::kPullout:
+    case ManoeuvreType::kZigzag: {
+      ImGui::SetNextItemWidth(170);
+      if (ImGui::SliderFloat("rudder [deg]", &angle, 1.0f, 40.0f, "%.1f")) {
+        in->rudder_deg = std::round(angle * 10.0f) / 10.0;
+        changed = true;
+      }
+      if (in->type == ManoeuvreType::kZigzag) {
+        ImGui::SetNextItemWidth(170);
+        if (ImGui::SliderFloat("check [deg]", &check, 1.0f, 40.0f, "%.1f")) {
+          in->check_deg = std::round(check * 10.0f) / 10.0;
+          changed = true;
+        }
+      }
+      int side = in->side;
+      ImGui::RadioButton("starboard", &side, 1);
+      ImGui::SameLine();
+      ImGui::RadioButton("port", &side, -1);
+      if (side != in->side) {
+        in->side = side;
+        changed = true;
+      }
+      break;
+    }
+    case ManoeuvreType::kSpiral: {
+      float max = static_cast<float>(in->spiral_max_deg);
+      float hold = static_cast<float>(in->spiral_hold_s);
+      ImGui::SetNextItemWidth(170);
+      if (ImGui::SliderFloat("largest [deg]", &max, 5.0f, 40.0f, "%.0f")) {
+        in->spiral_max_deg = std::round(max);
+        changed = true;
+      }
+      ImGui::SetNextItemWidth(170);
+      if (ImGui::SliderFloat("hold [s]", &hold, 100.0f, 1200.0f, "%.0f")) {
+        in->spiral_hold_s = std::round(hold);
+        changed = true;
+      }
+      break;
+    }
+    case ManoeuvreType::kRudderTable: {
+      ImGui::SetNextItemWidth(-1);
+      std::string file = in->table_file;
+      if (ImGui::InputTextWithHint("##table", "rudder table CSV (t_s,delta_deg)", &file,
+                                   ImGuiInputTextFlags_EnterReturnsTrue)) {
+        in->table_file = file;
+        changed = true;
+      }
+      break;
+    }
+  }
+  return changed;
+}
+
 void DrawManoeuvre(Session* s) {
   AppState& state = s->state;
   UiState& ui = s->ui;
@@ -171,60 +232,7 @@ void DrawManoeuvre(Session* s) {
     }
     ImGui::EndCombo();
   }
-  float angle = static_cast<float>(in.rudder_deg);
-  float check = static_cast<float>(in.check_deg);
-  switch (in.type) {
-    case ManoeuvreType::kTurn:
-    case ManoeuvreType::kPullout:
-    case ManoeuvreType::kZigzag: {
-      ImGui::SetNextItemWidth(170);
-      if (ImGui::SliderFloat("rudder [deg]", &angle, 1.0f, 40.0f, "%.1f")) {
-        in.rudder_deg = std::round(angle * 10.0f) / 10.0;
-        changed = true;
-      }
-      if (in.type == ManoeuvreType::kZigzag) {
-        ImGui::SetNextItemWidth(170);
-        if (ImGui::SliderFloat("check [deg]", &check, 1.0f, 40.0f, "%.1f")) {
-          in.check_deg = std::round(check * 10.0f) / 10.0;
-          changed = true;
-        }
-      }
-      int side = in.side;
-      ImGui::RadioButton("starboard", &side, 1);
-      ImGui::SameLine();
-      ImGui::RadioButton("port", &side, -1);
-      if (side != in.side) {
-        in.side = side;
-        changed = true;
-      }
-      break;
-    }
-    case ManoeuvreType::kSpiral: {
-      float max = static_cast<float>(in.spiral_max_deg);
-      float hold = static_cast<float>(in.spiral_hold_s);
-      ImGui::SetNextItemWidth(170);
-      if (ImGui::SliderFloat("largest [deg]", &max, 5.0f, 40.0f, "%.0f")) {
-        in.spiral_max_deg = std::round(max);
-        changed = true;
-      }
-      ImGui::SetNextItemWidth(170);
-      if (ImGui::SliderFloat("hold [s]", &hold, 100.0f, 1200.0f, "%.0f")) {
-        in.spiral_hold_s = std::round(hold);
-        changed = true;
-      }
-      break;
-    }
-    case ManoeuvreType::kRudderTable: {
-      ImGui::SetNextItemWidth(-1);
-      std::string file = in.table_file;
-      if (ImGui::InputTextWithHint("##table", "rudder table CSV (t_s,delta_deg)", &file,
-                                   ImGuiInputTextFlags_EnterReturnsTrue)) {
-        in.table_file = file;
-        changed = true;
-      }
-      break;
-    }
-  }
+  if (DrawManoeuvreParameters(&in)) changed = true;
   if (changed && state.SetManoeuvre(in)) ui.spec_text = state.spec().text;
 
   double speed = state.settings().approach_speed;

@@ -9,12 +9,40 @@
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/text.h"
+#include "shipfit/identification/identify.h"
 
 namespace shipfit::gui {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The argument of fit-shooting: what `shipfit fit --shooting` reads (ParseShooting: auto, single,
+// multiple:SEGMENT_S with 1 <= SEGMENT_S <= 1e4), and two forms scenarios have always accepted and
+// keep: "multiple" alone (the segment length stays as it is: *segment is left empty) and
+// "multiple:S" with any S > 0. False when the text is none of these.
+bool ParseScenarioShooting(const std::string& text, ShootingType* type, std::optional<double>* segment) {
+  segment->reset();
+  IdentificationOptions options;
+  try {
+    ParseShooting(text, "fit-shooting", &options);
+    *type = options.shooting;
+    if (options.shooting == ShootingType::kMultiple) *segment = options.segment_length;
+    return true;
+  } catch (const InputError&) {
+  }
+  double seconds = 0.0;
+  if (text == "multiple") {
+    *type = ShootingType::kMultiple;
+    return true;
+  }
+  if (text.rfind("multiple:", 0) == 0 && ParseDouble(text.substr(9), &seconds) && seconds > 0) {
+    *type = ShootingType::kMultiple;
+    *segment = seconds;
+    return true;
+  }
+  return false;
+}
 
 constexpr int kSettleFrames = 2;               // frames before a capture, for ImGui's layout to settle
 constexpr double kDefaultWaitSeconds = 600.0;  // wait / fit-wait without a timeout
@@ -174,11 +202,9 @@ Scenario Scenario::Parse(const std::string& text, const std::string& path) {
       Tab t;
       if (!EnumFromString(kTabTable, a0, &t)) bad("unknown tab '" + a0 + "'");
     } else if (step.command == "fit-shooting") {
-      double seg = 0.0;
-      if (a0 != "auto" && a0 != "single" && a0 != "multiple" &&
-          !(a0.rfind("multiple:", 0) == 0 && ParseDouble(a0.substr(9), &seg) && seg > 0)) {
-        bad("'" + a0 + "' is not auto, single or multiple[:SEGMENT_S]");
-      }
+      ShootingType type = ShootingType::kAuto;
+      std::optional<double> segment;
+      if (!ParseScenarioShooting(a0, &type, &segment)) bad("'" + a0 + "' is not auto, single or multiple[:SEGMENT_S]");
     } else if (step.command == "zoom" && !(Number(a0) > 0)) {
       bad("the zoom factor must be positive");
     } else if (step.command == "drag-coefficient" && Number(step.args[3]) < 2) {
@@ -319,7 +345,47 @@ bool ScenarioRunner::Execute(const ScenarioStep& step) {
       ui.trial_path = step.rest;
       Check(step, state.LoadTrial(step.rest));
     }
-  } else if (c == "fit-trials") {
+  } else if (c.rfind("fit-", 0) == 0) {
+    return ExecuteFit(step);
+  } else if (c == "sensitivity-metric") {
+    ui.sensitivity_metric = a[0];
+  } else if (c == "tab") {
+    EnumFromString(kTabTable, a[0], &ui.tab);
+    ui.select_tab = true;
+  } else if (c == "outlines") {
+    ui.show_outlines = a[0] == "on";
+    if (a.size() > 1) ui.outline_interval_s = std::max(1.0, Number(a[1]));
+  } else if (c == "zoom" || c == "view-reset") {
+    ExecuteView(step);
+  } else if (c == "frames") {
+    frames_left_ = static_cast<int>(Number(a[0]));
+    waiting_ = Waiting::kFrames;
+    return false;
+  } else if (c == "wait") {
+    if (ui.tab == Tab::kSensitivity) session_->RequestElasticities();
+    waiting_ = Waiting::kIdle;
+    const double timeout = a.empty() ? kDefaultWaitSeconds : Number(a[0]);
+    wait_deadline_ = Clock::now() + std::chrono::milliseconds(static_cast<long>(timeout * 1e3));
+    return false;
+  } else if (c == "screenshot") {
+    pending_capture_ = step.rest;
+    frames_left_ = kSettleFrames;
+    waiting_ = Waiting::kScreenshot;
+    wait_deadline_ = Clock::now() + std::chrono::milliseconds(static_cast<long>(kScreenshotWaitSeconds * 1e3));
+    return false;
+  } else if (c == "echo") {
+    std::printf("%s\n", step.rest.c_str());
+    std::fflush(stdout);
+  }
+  return true;
+}
+
+bool ScenarioRunner::ExecuteFit(const ScenarioStep& step) {
+  AppState& state = session_->state;
+  UiState& ui = session_->ui;
+  const std::string& c = step.command;
+  const std::vector<std::string>& a = step.args;
+  if (c == "fit-trials") {
     ui.fit_trials = step.rest;
   } else if (c == "fit-free") {
     const CoefficientSet* set = state.set();
@@ -344,12 +410,9 @@ bool ScenarioRunner::Execute(const ScenarioStep& step) {
     }
   } else if (c == "fit-shooting") {
     FitSetup& f = session_->fit_setup;
-    if (a[0] == "auto") f.shooting = ShootingType::kAuto;
-    else if (a[0] == "single") f.shooting = ShootingType::kSingle;
-    else {
-      f.shooting = ShootingType::kMultiple;
-      if (a[0].size() > 9) f.segment_length = Number(a[0].substr(9));
-    }
+    std::optional<double> segment;
+    ParseScenarioShooting(a[0], &f.shooting, &segment);  // checked when the scenario was read
+    if (segment) f.segment_length = *segment;
   } else if (c == "fit-iterations") {
     session_->fit_setup.max_iterations = static_cast<int>(Number(a[0]));
   } else if (c == "fit-start") {
@@ -367,15 +430,15 @@ bool ScenarioRunner::Execute(const ScenarioStep& step) {
     Check(step, session_->AcceptFit());
   } else if (c == "fit-discard") {
     session_->DiscardFit();
-  } else if (c == "sensitivity-metric") {
-    ui.sensitivity_metric = a[0];
-  } else if (c == "tab") {
-    EnumFromString(kTabTable, a[0], &ui.tab);
-    ui.select_tab = true;
-  } else if (c == "outlines") {
-    ui.show_outlines = a[0] == "on";
-    if (a.size() > 1) ui.outline_interval_s = std::max(1.0, Number(a[1]));
-  } else if (c == "zoom") {
+  }
+  return true;
+}
+
+void ScenarioRunner::ExecuteView(const ScenarioStep& step) {
+  UiState& ui = session_->ui;
+  const std::string& c = step.command;
+  const std::vector<std::string>& a = step.args;
+  if (c == "zoom") {
     PlotView& v = ui.trajectory_view;
     const double f = Number(a[0]);
     const double cx = 0.5 * (v.x_min + v.x_max), cy = 0.5 * (v.y_min + v.y_max);
@@ -391,27 +454,7 @@ bool ScenarioRunner::Execute(const ScenarioStep& step) {
     ui.fit_track_view.Reset();
     ui.fit_psi_view.Reset();
     for (PlotView& v : ui.history_views) v.Reset();
-  } else if (c == "frames") {
-    frames_left_ = static_cast<int>(Number(a[0]));
-    waiting_ = Waiting::kFrames;
-    return false;
-  } else if (c == "wait") {
-    if (ui.tab == Tab::kSensitivity) session_->RequestElasticities();
-    waiting_ = Waiting::kIdle;
-    const double timeout = a.empty() ? kDefaultWaitSeconds : Number(a[0]);
-    wait_deadline_ = Clock::now() + std::chrono::milliseconds(static_cast<long>(timeout * 1e3));
-    return false;
-  } else if (c == "screenshot") {
-    pending_capture_ = step.rest;
-    frames_left_ = kSettleFrames;
-    waiting_ = Waiting::kScreenshot;
-    wait_deadline_ = Clock::now() + std::chrono::milliseconds(static_cast<long>(kScreenshotWaitSeconds * 1e3));
-    return false;
-  } else if (c == "echo") {
-    std::printf("%s\n", step.rest.c_str());
-    std::fflush(stdout);
   }
-  return true;
 }
 
 bool ScenarioRunner::BeforeFrame() {

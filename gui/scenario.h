@@ -98,6 +98,9 @@ class ScenarioRunner {
   enum class Waiting { kNone, kFrames, kScreenshot, kDrag, kIdle, kFit };
   // Runs one step; false when it left frames to pass.
   bool Execute(const ScenarioStep& step);
+  // The steps of the Fit tab (fit-*) and of the trajectory view (zoom, view-reset), as Execute.
+  bool ExecuteFit(const ScenarioStep& step);
+  void ExecuteView(const ScenarioStep& step);
   void Fail(const ScenarioStep& step, const std::string& message);
   // Counts a failed AppState/Session call (its message is already in the log).
   void Check(const ScenarioStep& step, bool ok);

@@ -14,7 +14,7 @@ void Session::BeginFrame() {
       state.log().Warning("fit cancelled after " + std::to_string(outcome.summary.iterations) +
                           " iteration(s); the partial result is shown, nothing is changed unless accepted");
     } else if (!outcome.summary.converged) {
-      state.log().Warning("fit did not converge (" + outcome.summary.termination + ": " + outcome.summary.message +
+      state.log().Warning("fit did not converge (" + EnumToString(kIdentificationTerminationTable, outcome.summary.termination) + ": " + outcome.summary.message +
                           "); review before accepting");
     } else {
       state.log().Info("fit converged: cost " + FormatValue(outcome.summary.initial_cost) + " -> " +

@@ -17,7 +17,8 @@ set(SHIPFIT_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 set(SHIPFIT_PYTHON_PACKAGE_DIR ${SHIPFIT_PYTHON_DIR}/shipfit)
 
 pybind11_add_module(_shipfit src/module.cc)
-target_link_libraries(_shipfit PRIVATE shipfit::shipfit)
+# The workflows are the functions the command line calls: the package returns what its files hold.
+target_link_libraries(_shipfit PRIVATE shipfit::workflows shipfit::shipfit)
 target_include_directories(_shipfit PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_target_properties(_shipfit PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${SHIPFIT_PYTHON_PACKAGE_DIR}

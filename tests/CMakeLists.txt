@@ -6,8 +6,25 @@ target_compile_definitions(shipfit_test_utilities PRIVATE
   SHIPFIT_BINARY_DIR_DEFAULT="${PROJECT_BINARY_DIR}")
 
 foreach(module core coefficients trials integrators models characteristics verification manoeuvres
-               identification estimation analysis prediction plotting tools install)
+               identification estimation analysis prediction workflows plotting tools install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST SHIPFIT_EXCLUDE_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The code's shape (docs/architecture.md): no function in src/, tools/ or gui/ over 120 lines, no
+# command file over 250 lines. A lexical scan in Python (Debian python3, installed with the rest).
+find_program(SHIPFIT_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SHIPFIT_PYTHON3)
+  find_program(SHIPFIT_PYTHON3 NAMES python3)
+endif()
+if(SHIPFIT_PYTHON3)
+  add_test(NAME function_lengths
+           COMMAND ${SHIPFIT_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py
+                   src tools gui --max-lines 120 --max-file-lines 250 --file-glob "tools/commands/*.cc"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+if(SHIPFIT_PYTHON3)
+  add_test(NAME function_lengths_self_test
+           COMMAND ${SHIPFIT_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --self-test)
+endif()

@@ -2,7 +2,7 @@ file(GLOB SHIPFIT_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(shipfit shipfit.cc ${SHIPFIT_COMMAND_SOURCES})
 target_include_directories(shipfit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shipfit PRIVATE CLI11::CLI11 Threads::Threads Ceres::ceres tinyxml2::tinyxml2)
-foreach(module trials characteristics verification manoeuvres identification estimation analysis prediction plotting)
+foreach(module trials characteristics verification manoeuvres identification estimation analysis prediction workflows plotting)
   if(TARGET shipfit_${module})
     target_link_libraries(shipfit PRIVATE shipfit::${module})
   endif()

@@ -15,14 +15,16 @@ Units are those of the run/trial CSV files (docs/file_formats.md): t [s], x, y [
 u, v [m/s], r [deg/s], delta [deg], positive rudder = starboard. Errors in the input raise
 :class:`InputError` (a ``ValueError``) with the command line's message.
 
-Simulation, characteristics, fitting and prediction release the GIL: simulations from several
-Python threads run in parallel.
+Simulation, characteristics, fitting, prediction and the analyses release the GIL: simulations
+from several Python threads run in parallel. Python callbacks (a rudder callable, a fit's
+progress) are called with the GIL acquired.
 """
 
 from __future__ import annotations
 
+import json
 import os
-from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -36,14 +38,20 @@ __all__ = [
     "Coefficient",
     "CoefficientSet",
     "Database",
+    "FillResult",
     "FitResult",
     "InputError",
     "Run",
     "Ship",
     "Trial",
+    "fill",
     "fit",
+    "gci",
     "predict",
+    "sensitivity",
     "simulate",
+    "uncertainty",
+    "verify",
 ]
 
 #: The run/trial CSV channels: short name -> CSV column.
@@ -321,9 +329,14 @@ def _trials(trials: Any) -> List[Tuple[str, Trajectory]]:
 
 
 # ---- simulate -----------------------------------------------------------------------------------
+#: A rudder callable: delta_c(t, state) -> commanded rudder angle [deg], state a dict of u, v [m/s],
+#: r [deg/s], x, y [m], psi, delta [deg] (the run file's units).
+RudderCallable = Callable[[float, Dict[str, float]], float]
+
+
 def simulate(
     ship_or_path: Any,
-    manoeuvre: str = "turn:35",
+    manoeuvre: Union[str, RudderCallable] = "turn:35",
     speed: Optional[float] = None,
     rpm: Union[None, float, str] = None,
     wind: Optional[Tuple[float, float]] = None,
@@ -336,26 +349,46 @@ def simulate(
     set: Optional[str] = None,  # noqa: A002 - the command's option name
     drift_correction: bool = False,
     neutral_rudder: bool = False,
+    rudder: Optional[RudderCallable] = None,
+    noise: Union[None, str, Mapping[str, float]] = None,
+    seed: int = 1,
 ) -> Run:
-    """Simulates a manoeuvre, as ``shipfit simulate`` (same library calls, same settings).
+    """Simulates a manoeuvre, as ``shipfit simulate`` (the same library workflow, same settings).
 
     ship_or_path: "FILE[#ID]", a Database (its first ship) or (Database, ship_id).
-    manoeuvre: turn:35 | turn:-35 | zigzag:10/10 | pullout:35 | spiral | rudder:FILE.csv.
-    speed: approach speed [m/s] (default: the ship's U0). rpm: revolutions [1/s] or
-    "self-propelled" (MMG sets need them). wind: (speed m/s, from deg); current: (speed m/s,
-    towards deg). integrator: rk4 | cashkarp | dopri, tolerance (adaptive), step [s] (rk4),
-    sample [s] output interval, duration [s] (default: until the manoeuvre is complete), set: the
-    coefficient set (default: the ship's first).
+    manoeuvre: turn:35 | turn:-35 | zigzag:10/10 | pullout:35 | spiral | rudder:FILE.csv, or a
+    Python callable (see ``rudder``; then ``duration`` is required). speed: approach speed [m/s]
+    (default: the ship's U0). rpm: revolutions [1/s] or "self-propelled" (MMG sets need them).
+    wind: (speed m/s, from deg); current: (speed m/s, towards deg). integrator: rk4 | cashkarp |
+    dopri, tolerance (adaptive), step [s] (rk4), sample [s] output interval, duration [s]
+    (default: until the manoeuvre is complete), set: the coefficient set (default: the ship's
+    first).
+
+    rudder: a callable ``delta_c(t, state) -> deg`` (an autopilot) that replaces the manoeuvre's
+    rudder orders: t [s], state a dict u, v [m/s], r [deg/s], x, y [m], psi, delta [deg]. The
+    servo acts on its value as on any order (rudder limit, rate limit, lag). The manoeuvre still
+    ends the run (a turn at 540 deg) unless ``duration`` is given. It is called at every
+    right-hand-side evaluation with the GIL held: the slow path (docs/python.md).
+
+    noise: a synthetic trial, as ``--noise`` ("x=1,y=1,psi=0.1,..." or a dict, file units) with
+    ``seed``: noise added after the characteristics, extra columns dropped.
 
     Returns a :class:`Run`. Raises InputError (bad input, diverged simulation) with the CLI's
-    message. The GIL is released while the simulation runs.
+    message. The GIL is released while the simulation runs (but for the rudder callable's calls).
     """
+    if callable(manoeuvre):
+        if rudder is not None:
+            raise InputError("give the rudder callable as manoeuvre= or as rudder=, not both")
+        if not duration:
+            raise InputError("manoeuvre=callable: give duration= (an autopilot's run has no natural end)")
+        manoeuvre, rudder = "", manoeuvre
     db, ship_id = _resolve(ship_or_path)
-    command = _command("simulate", manoeuvre=manoeuvre, speed=speed, rpm=rpm, wind=wind, current=current)
+    command = _command("simulate", manoeuvre=manoeuvre or None, speed=speed, rpm=rpm, wind=wind, current=current,
+                       duration=duration, rudder=getattr(rudder, "__name__", None) if rudder else None)
     trajectory, characteristics, report, notes = _shipfit.simulate(
         db, ship_id, set or "", manoeuvre, float(speed or 0.0), rpm, wind, current, integrator,
         float(tolerance), float(step), float(sample), float(duration or 0.0), bool(drift_correction),
-        bool(neutral_rudder), command,
+        bool(neutral_rudder), command, rudder, _sigma_text(noise), int(seed),
     )
     return Run(trajectory, characteristics, report, notes)
 
@@ -364,25 +397,23 @@ def simulate(
 class FitResult:
     """The result of :func:`fit`.
 
-    coefficients: list of dicts name, start, value, std_error (None when not available),
-    at_bound, in the set's stored convention; converged, usable; summary (the solver's brief
-    report); report (dict: costs, iterations, termination, per-trial RMS before/after in file
-    units); database: a tuned copy of the database (fitted values, provenance "fitted"), written
-    only by :meth:`save`.
+    report: the FIT.json dict of ``shipfit fit --report`` (the same library document: costs,
+    coefficients with correlation and priors, per-trial RMS and prediction). coefficients: list
+    of dicts name, start, value, std_error (None when not available), at_bound, in the set's
+    stored convention; converged, usable; summary (the solver's brief report); resimulated: the
+    trials re-simulated with the fitted values; database: a tuned copy of the database (fitted
+    values, provenance "fitted"), written only by :meth:`save`.
     """
 
     def __init__(self, raw: Dict[str, Any]) -> None:
-        self.database: Database = raw.pop("database")
+        self.database: Database = raw["database"]
         self.coefficients: List[Dict[str, Any]] = raw["coefficients"]
         self.converged: bool = raw["converged"]
         self.usable: bool = raw["usable"]
         self.summary: str = raw["summary"]
-        trials = raw.pop("trials")
-        self.resimulated: List[Trial] = [Trial(t["resimulated"], t["file"]) for t in trials]
-        for t in trials:
-            del t["resimulated"]
-        raw["trials"] = trials
-        self.report: Dict[str, Any] = raw
+        self.start: str = raw["start"]
+        self.resimulated: List[Trial] = [Trial(t, name) for name, t in raw["resimulated"]]
+        self.report: Dict[str, Any] = raw["report"]
 
     @property
     def values(self) -> Dict[str, float]:
@@ -392,6 +423,10 @@ class FitResult:
     def save(self, path: Union[str, os.PathLike], keep_backup: bool = False) -> None:
         """Writes the tuned database atomically."""
         self.database.save(os.fspath(path), keep_backup)
+
+    def save_report(self, path: Union[str, os.PathLike]) -> None:
+        """Writes the FIT.json report (for ``shipfit uncertainty --from-fit``), atomically."""
+        _shipfit.write_file_atomically(os.fspath(path), json.dumps(self.report, indent=2) + "\n")
 
     def __repr__(self) -> str:
         names = ", ".join(c["name"] for c in self.coefficients)
@@ -406,10 +441,19 @@ def _sigma_text(sigma: Union[None, str, Mapping[str, float]]) -> str:
     return ",".join(f"{k}={float(v)!r}" for k, v in sigma.items())
 
 
+def _names(names: Union[None, str, Iterable[str]]) -> List[str]:
+    """A list of names from a list or "A,B,C" ("all" or None: [] = every one)."""
+    if names is None:
+        return []
+    if isinstance(names, str):
+        return [] if names.strip() == "all" else [n.strip() for n in names.split(",") if n.strip()]
+    return [str(n) for n in names]
+
+
 def fit(
     ship_or_path: Any,
     trials: Any,
-    free: Iterable[str],
+    free: Union[str, Iterable[str]],
     shooting: str = "auto",
     sigma: Union[None, str, Mapping[str, float]] = None,
     priors: Optional[Mapping[str, float]] = None,
@@ -423,26 +467,50 @@ def fit(
     step: float = 1.0,
     threads: int = 1,
     verbose: bool = False,
+    *,
+    fixed: Union[None, str, Iterable[str]] = None,
+    prior_sigma: float = 0.0,
+    loss: str = "none",
+    start: str = "database",
+    initial_window: float = 1.0,
+    reference_speed: float = 0.0,
+    digits: int = 0,
+    progress: Optional[Callable[[int, float], Any]] = None,
 ) -> FitResult:
-    """Output-error identification of coefficients from trials, as ``shipfit fit``.
+    """Output-error identification of coefficients from trials, as ``shipfit fit`` (the same
+    library workflow: setup, solve, FIT.json, write-back).
 
     trials: paths, :class:`Trial` or :class:`Run` objects (or one of them). free: coefficient
-    names. shooting: single | multiple:SEGMENT_S | auto. sigma: measurement sigmas, a dict or
+    names (a list or "A,B") or a preset linear | nonlinear | missing; fixed: names removed from
+    it. shooting: single | multiple:SEGMENT_S | auto. sigma: measurement sigmas, a dict or
     "x=1,y=1,psi=0.1,u=0.02,v=0.02,r=0.01" (file units). priors: {name: sigma}, a Gaussian prior
-    around the start value. bounds: {name: (lo, hi)} in the set's stored convention.
-    initial_state: estimated | measured | prior. step: largest RK4 step [s].
+    around the start value; prior_sigma: REL on every free coefficient. bounds: {name: (lo, hi)}
+    in the set's stored convention. loss: none | huber:S | cauchy:S. start: database |
+    regression. initial_state: estimated | measured | prior. step: largest RK4 step [s].
+    digits: significant digits of the values written into result.database (0: the shortest text
+    that reads back to the same double; ``shipfit fit`` writes 7).
 
-    The GIL is released while Ceres runs. Raises InputError for a configuration that cannot be
-    fitted (unknown coefficient, ...).
+    progress: ``progress(iteration, cost)`` after every solver iteration, called with the GIL
+    acquired (an exception in it stops the fit and is raised). The GIL is released while the fit
+    runs. Raises InputError with the command line's message for a configuration that cannot be
+    fitted (unknown coefficient, bad bound, ...).
     """
     db, ship_id = _resolve(ship_or_path)
-    if isinstance(free, str):
-        free = [n.strip() for n in free.split(",") if n.strip()]
+    setup = _shipfit.FitSetupOptions()
+    setup.free = ",".join(_names(free)) if not isinstance(free, str) else free
+    setup.fixed = ",".join(_names(fixed))
+    setup.bounds = [f"{k}={float(lo)!r}:{float(hi)!r}" for k, (lo, hi) in (bounds or {}).items()]
+    setup.priors = [f"{k}={float(v)!r}" for k, v in (priors or {}).items()]
+    setup.prior_sigma = float(prior_sigma)
+    setup.loss = loss
+    setup.shooting = shooting
+    setup.sigma = _sigma_text(sigma)
+    setup.start = start
+    command = _command("fit", free=setup.free, shooting=shooting, sigma=setup.sigma or None)
     raw = _shipfit.fit(
-        db, ship_id, set or "", _trials(trials), list(free), shooting, _sigma_text(sigma),
-        {k: float(v) for k, v in (priors or {}).items()},
-        {k: (float(lo), float(hi)) for k, (lo, hi) in (bounds or {}).items()},
-        rpm, wind, current, initial_state, int(max_iterations), float(step), int(threads), bool(verbose),
+        db, ship_id, set or "", _trials(trials), setup, rpm, wind, current, initial_state, float(initial_window),
+        int(max_iterations), float(step), float(reference_speed), int(threads), bool(verbose), int(digits),
+        command, progress,
     )
     return FitResult(raw)
 
@@ -463,10 +531,155 @@ def predict(
 ) -> Dict[str, Any]:
     """Held-out prediction of trials, as ``shipfit predict``: the PRED.json dict.
 
-    {"trials": [...], "summary": {...}} (docs/prediction.md). The GIL is released.
+    {"trials": [...], "summary": {...}, "ship", "set", ...} (docs/prediction.md). The GIL is
+    released.
     """
     db, ship_id = _resolve(ship_or_path)
     return _shipfit.predict(
         db, ship_id, set or "", _trials(trials), rpm, wind, current, closed_loop, float(initial_window),
-        integrator, float(tolerance), float(reference_speed),
+        integrator, float(tolerance), float(reference_speed), _command("predict", closed_loop=closed_loop),
     )
+
+
+# ---- analyses -------------------------------------------------------------------------------------
+def sensitivity(
+    ship_or_path: Any,
+    manoeuvre: str = "turn:35",
+    coefficients: Union[None, str, Iterable[str]] = None,
+    metrics: Union[None, str, Iterable[str]] = None,
+    relative_step: float = 1e-3,
+    tolerance: float = 1e-9,
+    set: Optional[str] = None,  # noqa: A002
+    rpm: Union[None, float, str] = None,
+    wind: Optional[Tuple[float, float]] = None,
+    current: Optional[Tuple[float, float]] = None,
+    threads: int = 0,
+    drift_correction: bool = False,
+) -> Dict[str, Any]:
+    """Elasticities of the characteristics to the coefficients, as ``shipfit sensitivity``: the
+    SENS.json dict (docs/sensitivity_uncertainty.md). coefficients, metrics: lists or "A,B"
+    (default: all). threads: simulation workers (0 = all cores; results do not depend on it).
+    The GIL is released.
+    """
+    db, ship_id = _resolve(ship_or_path)
+    return _shipfit.sensitivity(
+        db, ship_id, set or "", manoeuvre, _names(coefficients), _names(metrics), float(relative_step),
+        float(tolerance), rpm, wind, current, int(threads), bool(drift_correction),
+        _command("sensitivity", manoeuvre=manoeuvre),
+    )
+
+
+def uncertainty(
+    ship_or_path: Any,
+    manoeuvre: str = "turn:35",
+    samples: int = 1000,
+    sigma: Optional[float] = None,
+    from_fit: Union[None, str, os.PathLike, Mapping[str, Any], "FitResult"] = None,
+    coefficients: Union[None, str, Iterable[str]] = None,
+    metrics: Union[None, str, Iterable[str]] = None,
+    seed: int = 1,
+    threads: int = 0,
+    tolerance: float = 1e-6,
+    set: Optional[str] = None,  # noqa: A002
+    rpm: Union[None, float, str] = None,
+    wind: Optional[Tuple[float, float]] = None,
+    current: Optional[Tuple[float, float]] = None,
+    drift_correction: bool = False,
+) -> Dict[str, Any]:
+    """Monte-Carlo propagation of coefficient uncertainty, as ``shipfit uncertainty``: the UQ.json
+    dict. Give ``sigma`` (independent relative sigma REL, on ``coefficients``, default all) or
+    ``from_fit`` (a FIT.json path, its dict, or a :class:`FitResult`). The GIL is released while
+    the samples run (threads: 0 = all cores; the results depend on the seed alone).
+    """
+    db, ship_id = _resolve(ship_or_path)
+    name = ""
+    if isinstance(from_fit, FitResult):
+        from_fit, name = from_fit.report, "FitResult.report"
+    elif isinstance(from_fit, (str, os.PathLike)):
+        from_fit = name = os.fspath(from_fit)
+    elif from_fit is not None:
+        name = "from_fit"
+    return _shipfit.uncertainty(
+        db, ship_id, set or "", manoeuvre, int(samples), None if sigma is None else float(sigma), from_fit, name,
+        _names(coefficients), _names(metrics), int(seed), int(threads), float(tolerance), rpm, wind, current,
+        bool(drift_correction), _command("uncertainty", manoeuvre=manoeuvre, samples=samples, sigma=sigma),
+    )
+
+
+# ---- verification ---------------------------------------------------------------------------------
+def verify(
+    ship_or_path: Any,
+    manoeuvre: str = "turn:35",
+    steps: Union[str, Sequence[float]] = "0.4,0.8,1.6",
+    metrics: Union[None, str, Iterable[str]] = None,
+    speed: float = 0.0,
+    sample: float = 1.0,
+    set: Optional[str] = None,  # noqa: A002
+    rpm: Union[None, float, str] = None,
+    wind: Optional[Tuple[float, float]] = None,
+    current: Optional[Tuple[float, float]] = None,
+    drift_correction: bool = False,
+) -> Dict[str, Any]:
+    """Time-step convergence of the characteristics (RK4 at three steps, fine to coarse), as
+    ``shipfit verify``: the VERIFY.json dict (docs/verification.md). The GIL is released.
+    """
+    db, ship_id = _resolve(ship_or_path)
+    if not isinstance(steps, str):
+        steps = ",".join(repr(float(h)) for h in steps)
+    document, _report = _shipfit.verify(
+        db, ship_id, set or "", manoeuvre, steps, _names(metrics), float(speed), float(sample), rpm, wind, current,
+        bool(drift_correction),
+    )
+    return document
+
+
+def gci(
+    fine: float, medium: float, coarse: float, r21: float, r32: float, fs: float = 1.25, formal_order: float = 4.0
+) -> Dict[str, Any]:
+    """Grid convergence index of three solutions S1 (fine), S2, S3 with refinement ratios r21 = h2/h1
+    and r32 = h3/h2, as ``shipfit gci``: the GCI.json dict (docs/verification.md)."""
+    document, _report = _shipfit.gci(
+        float(fine), float(medium), float(coarse), float(r21), float(r32), float(fs), float(formal_order)
+    )
+    return document
+
+
+class FillResult:
+    """The result of :func:`fill`: ``report`` (dict: method, filled, kept, still_missing,
+    warnings, ...), ``text`` (what ``shipfit fill`` prints) and ``database`` (the filled copy,
+    written only by :meth:`save`)."""
+
+    def __init__(self, report: Dict[str, Any], text: str, database: Database) -> None:
+        self.report, self.text, self.database = report, text, database
+
+    def save(self, path: Union[str, os.PathLike], keep_backup: bool = False) -> None:
+        """Writes the filled database atomically (validated first)."""
+        self.database.save(os.fspath(path), keep_backup)
+
+    def __repr__(self) -> str:
+        return f"<FillResult {self.report.get('method')}: {len(self.report.get('filled', []))} filled>"
+
+
+def fill(
+    ship_or_path: Any,
+    method: str = "",
+    only: Union[None, str, Iterable[str]] = None,
+    set: Optional[str] = None,  # noqa: A002
+    lift_slope: str = "helmbold",
+    mmg_nonlinear: str = "kijima1990",
+) -> FillResult:
+    """Fills a derivative set from the particulars, as ``shipfit fill`` (docs/filling.md).
+
+    method: clarke1983 | mmg ("" = the set's family chooses); only: names (default everything the
+    method fills); set: the set to fill ("" = the first, or a new one). Nothing is written until
+    ``result.save(path)``.
+    """
+    db, ship_id = _resolve(ship_or_path)
+    options = _shipfit.FillTextOptions()
+    options.method = method
+    options.only = ",".join(_names(only)) if not isinstance(only, str) else only
+    options.set = set or ""
+    options.lift_slope = lift_slope
+    options.mmg_nonlinear = mmg_nonlinear
+    report, text, database = _shipfit.fill(db, ship_id, options)
+    return FillResult(report, text, database)

@@ -1,6 +1,6 @@
 # Type stubs of the package shipfit (docs/python.md). Units: those of the run/trial CSV files.
 import os
-from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union, overload
+from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -156,23 +156,36 @@ class Trial(_Samples):
         execute_time: Optional[float] = None,
     ) -> Dict[str, Any]: ...
 
+RudderCallable = Callable[[float, Dict[str, float]], float]
+"""delta_c(t [s], state {u, v [m/s], r [deg/s], x, y [m], psi, delta [deg]}) -> commanded rudder [deg]."""
+
 class FitResult:
     database: Database
     coefficients: List[Dict[str, Any]]
     converged: bool
     usable: bool
     summary: str
+    start: str
     report: Dict[str, Any]
+    """The FIT.json dict of `shipfit fit --report`."""
     resimulated: List[Trial]
     @property
     def values(self) -> Dict[str, float]: ...
     def save(self, path: _Path, keep_backup: bool = False) -> None: ...
+    def save_report(self, path: _Path) -> None: ...
+
+class FillResult:
+    report: Dict[str, Any]
+    text: str
+    database: Database
+    def save(self, path: _Path, keep_backup: bool = False) -> None: ...
 
 _Trials = Union[_Path, Trial, Run, Iterable[Union[_Path, Trial, Run]]]
+_Names = Union[None, str, Iterable[str]]
 
 def simulate(
     ship_or_path: _ShipRef,
-    manoeuvre: str = "turn:35",
+    manoeuvre: Union[str, RudderCallable] = "turn:35",
     speed: Optional[float] = None,
     rpm: Union[None, float, str] = None,
     wind: Optional[_Pair] = None,
@@ -185,6 +198,9 @@ def simulate(
     set: Optional[str] = None,
     drift_correction: bool = False,
     neutral_rudder: bool = False,
+    rudder: Optional[RudderCallable] = None,
+    noise: Union[None, str, Mapping[str, float]] = None,
+    seed: int = 1,
 ) -> Run: ...
 def fit(
     ship_or_path: _ShipRef,
@@ -203,6 +219,15 @@ def fit(
     step: float = 1.0,
     threads: int = 1,
     verbose: bool = False,
+    *,
+    fixed: _Names = None,
+    prior_sigma: float = 0.0,
+    loss: str = "none",
+    start: str = "database",
+    initial_window: float = 1.0,
+    reference_speed: float = 0.0,
+    digits: int = 0,
+    progress: Optional[Callable[[int, float], Any]] = None,
 ) -> FitResult: ...
 def predict(
     ship_or_path: _ShipRef,
@@ -217,3 +242,58 @@ def predict(
     tolerance: float = 1e-6,
     reference_speed: float = 0.0,
 ) -> Dict[str, Any]: ...
+def sensitivity(
+    ship_or_path: _ShipRef,
+    manoeuvre: str = "turn:35",
+    coefficients: _Names = None,
+    metrics: _Names = None,
+    relative_step: float = 1e-3,
+    tolerance: float = 1e-9,
+    set: Optional[str] = None,
+    rpm: Union[None, float, str] = None,
+    wind: Optional[_Pair] = None,
+    current: Optional[_Pair] = None,
+    threads: int = 0,
+    drift_correction: bool = False,
+) -> Dict[str, Any]: ...
+def uncertainty(
+    ship_or_path: _ShipRef,
+    manoeuvre: str = "turn:35",
+    samples: int = 1000,
+    sigma: Optional[float] = None,
+    from_fit: Union[None, _Path, Mapping[str, Any], FitResult] = None,
+    coefficients: _Names = None,
+    metrics: _Names = None,
+    seed: int = 1,
+    threads: int = 0,
+    tolerance: float = 1e-6,
+    set: Optional[str] = None,
+    rpm: Union[None, float, str] = None,
+    wind: Optional[_Pair] = None,
+    current: Optional[_Pair] = None,
+    drift_correction: bool = False,
+) -> Dict[str, Any]: ...
+def verify(
+    ship_or_path: _ShipRef,
+    manoeuvre: str = "turn:35",
+    steps: Union[str, Sequence[float]] = "0.4,0.8,1.6",
+    metrics: _Names = None,
+    speed: float = 0.0,
+    sample: float = 1.0,
+    set: Optional[str] = None,
+    rpm: Union[None, float, str] = None,
+    wind: Optional[_Pair] = None,
+    current: Optional[_Pair] = None,
+    drift_correction: bool = False,
+) -> Dict[str, Any]: ...
+def gci(
+    fine: float, medium: float, coarse: float, r21: float, r32: float, fs: float = 1.25, formal_order: float = 4.0
+) -> Dict[str, Any]: ...
+def fill(
+    ship_or_path: _ShipRef,
+    method: str = "",
+    only: _Names = None,
+    set: Optional[str] = None,
+    lift_slope: str = "helmbold",
+    mmg_nonlinear: str = "kijima1990",
+) -> FillResult: ...

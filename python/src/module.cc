@@ -1,9 +1,9 @@
 // _shipfit: the compiled half of the Python package shipfit (python/shipfit/__init__.py,
-// docs/python.md). It wraps the library, never reimplements it: the database, the models, the
-// simulation, the characteristics, identification and prediction are the library's functions. The
-// few lines that `shipfit simulate` / `shipfit fit` assemble in tools/commands (input options, the
-// rudder-limit check, the run file comments, RUN.json's extra keys, the tuned database's provenance)
-// are reproduced here with the same text and key names, marked "as tools/commands/...".
+// docs/python.md). It wraps the library, never reimplements it: the simulation with its run file
+// and RUN.json, the fit with FIT.json and the write-back, the analyses' and verification documents
+// are the workflows the command line calls (shipfit/workflows/*.h). What stays here is argument
+// conversion, the command line's range checks of the options, and the GIL: released around every
+// library call that runs long, acquired again for each call of a Python callback.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -11,8 +11,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <ctime>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -38,6 +39,10 @@
 #include "shipfit/prediction/predict.h"
 #include "shipfit/trials/trajectory.h"
 #include "shipfit/version.h"
+#include "shipfit/workflows/analysis.h"
+#include "shipfit/workflows/fit.h"
+#include "shipfit/workflows/simulation.h"
+#include "shipfit/workflows/verification.h"
 
 namespace py = pybind11;
 
@@ -196,18 +201,48 @@ InputSchedule Inputs(const py::object& rpm, const py::object& wind, const py::ob
   return inputs;
 }
 
-// ---- simulate (as tools/commands/simulate.cc RunSimulate, without the files) --------------------
-struct RunResult {
-  Trajectory trajectory;
-  py::object characteristics;
-  std::string report;
-};
+// ---- simulate: the library's simulation workflow (shipfit/workflows/simulation.h) ---------------
+// The state handed to a Python rudder callable: u, v [m/s], r [deg/s], x, y [m], psi, delta [deg],
+// the run file's units.
+py::dict StateDict(const ModelState<double>& x) {
+  py::dict state;
+  state["u"] = x[kU];
+  state["v"] = x[kV];
+  state["r"] = RadToDeg(x[kR]);
+  state["x"] = x[kX0];
+  state["y"] = x[kY0];
+  state["psi"] = RadToDeg(x[kPsi]);
+  state["delta"] = RadToDeg(x[kDelta]);
+  return state;
+}
+
+// A Python callable delta_c(t, state) -> deg as the library's commanded-rudder source. It runs on
+// the simulating thread with the GIL acquired for each call (the slow path, docs/python.md); a
+// Python exception propagates out of Simulate() as py::error_already_set.
+std::function<double(double, const ModelState<double>&)> RudderSource(const py::object& rudder) {
+  if (rudder.is_none()) return nullptr;
+  if (!PyCallable_Check(rudder.ptr())) throw InputError("rudder: expected a callable delta_c(t, state) -> deg");
+  return [rudder](double t, const ModelState<double>& x) {
+    py::gil_scoped_acquire gil;
+    const py::object value = rudder(t, StateDict(x));
+    double deg = 0.0;
+    try {
+      deg = value.cast<double>();
+    } catch (const py::cast_error&) {
+      throw InputError("rudder: delta_c(t, state) returned " + std::string(py::str(py::repr(value))) +
+                       ", not a number of degrees");
+    }
+    if (!std::isfinite(deg)) throw InputError("rudder: delta_c(" + FormatDouble(t) + ", state) is not finite");
+    return DegToRad(deg);
+  };
+}
 
 py::tuple SimulateShip(const Database& db, const std::string& ship_id, const std::string& set_name,
                        const std::string& manoeuvre_text, double speed, const py::object& rpm, const py::object& wind,
                        const py::object& current, const std::string& integrator, double tolerance, double step,
                        double sample, double duration, bool drift_correction, bool neutral_rudder,
-                       const std::string& command) {
+                       const std::string& command, const py::object& rudder, const std::string& noise, unsigned seed) {
+  // The command line's range checks of these options (tools/commands/simulate.cc registers them).
   if (duration > 0 && duration / sample > 1e7) {
     throw InputError("--duration " + FormatDouble(duration) + " with --sample " + FormatDouble(sample) +
                      " gives more than 1e7 samples: give a larger --sample or a shorter --duration");
@@ -218,13 +253,19 @@ py::tuple SimulateShip(const Database& db, const std::string& ship_id, const std
   if (!(step >= 1e-4 && step <= 10)) throw InputError("step: " + FormatDouble(step) + " is out of range: give a value in [0.0001, 10] s");
   if (!(sample >= 1e-3 && sample <= 60)) throw InputError("sample: " + FormatDouble(sample) + " is out of range: give a value in [0.001, 60] s");
   const Loaded loaded = Load(db, ship_id, set_name, drift_correction);
-  const Ship& ship = *loaded.ship;
-  const CoefficientSet& set = *loaded.set;
-  const Model& model = *loaded.model;
-  const ManoeuvreSpec manoeuvre = ManoeuvreSpec::Parse(manoeuvre_text);
-  CheckRudderOrders(manoeuvre, *loaded.model, "(" + loaded.file + ", ship '" + loaded.ship->id + "')");
+  // No manoeuvre text with a rudder callable: the callable is the whole programme and `duration`
+  // ends the run. A turn carries it (no heading event without to-completion), named after the
+  // callable in the run file and RUN.json ("python:autopilot").
+  if (manoeuvre_text.empty() && (rudder.is_none() || !(duration > 0))) {
+    throw InputError("manoeuvre: give a manoeuvre, or a rudder callable with a duration");
+  }
+  ManoeuvreSpec manoeuvre = ManoeuvreSpec::Parse(manoeuvre_text.empty() ? "turn:35" : manoeuvre_text);
+  if (manoeuvre_text.empty()) {
+    manoeuvre.text = "python:" + py::getattr(rudder, "__name__", py::str("callable")).cast<std::string>();
+  }
 
-  SimulationConfig config;
+  ManoeuvreRunOptions options;
+  SimulationConfig& config = options.simulation;
   if (!EnumFromString(kIntegratorTypeTable, integrator, &config.integrator.type)) {
     throw InputError("integrator '" + integrator + "': expected rk4, cashkarp or dopri");
   }
@@ -235,70 +276,22 @@ py::tuple SimulateShip(const Database& db, const std::string& ship_id, const std
   config.sample = sample;
   config.neutral_rudder = neutral_rudder;
   config.inputs = Inputs(rpm, wind, current);
-  std::string why;
-  if (!config.IsValid(&why)) throw InputError(why);
-
-  RunResult result;
-  Trajectory& run = result.trajectory;
-  SimulationStatus status;
-  Json summary;
+  config.rudder_command = RudderSource(rudder);
+  options.source = loaded.file;
+  options.command = command;
+  options.noise = noise;
+  options.seed = seed;
+  ManoeuvreRunResult result;
   {
     py::gil_scoped_release release;
-    try {
-      status = Simulate(model, manoeuvre, config, &run);
-    } catch (const InputError& e) {
-      throw InputError(loaded.file + ": " + e.what());
-    }
-    if (!status.ok()) {
-      throw InputError(loaded.file + ": ship '" + ship.id + "', set '" + set.name + "': " + status.message);
-    }
-    const double u0 = status.approach_speed;
-    run.comments = {
-        "shipfit " + std::string(SHIPFIT_VERSION_STRING) + " simulate",
-        "ship: " + ship.id,
-        "set: " + set.name,
-        "model: " + model.description(),
-        "manoeuvre: " + manoeuvre.text,
-        "U0_mps: " + FormatDouble(u0),
-        "L_m: " + FormatDouble(model.length()),
-        "integrator: " + integrator +
-            (config.integrator.type == IntegratorType::kRk4 ? " step " + FormatDouble(step) + " s"
-                                                            : " tolerance " + FormatDouble(tolerance)),
-        "drift_correction: " + std::string(drift_correction ? "on" : "off"),
-        "neutral_rudder_deg: " + FormatDouble(RadToDeg(status.neutral_rudder)),
-        "revolutions: " + config.inputs.DescribeRevolutions(status.revolutions),
-        "execute_times_s: " + [&] {
-          std::string s;
-          for (double t : status.execute_times) s += (s.empty() ? "" : " ") + FormatDouble(t);
-          return s;
-        }(),
-        "rudder: delta_deg positive = starboard",
-        "command: " + command,
-    };
-    if (!status.message.empty()) run.comments.push_back("note: " + status.message);
-    summary = ComputeCharacteristics(run, manoeuvre, model.length(), u0, &result.report);
-    // RUN.json's keys besides the characteristics, as tools/commands/simulate.cc sets them.
-    summary.Set("ship", ship.id).Set("set", set.name).Set("manoeuvre", manoeuvre.text).Set("U0_mps", u0);
-    summary.Set("integrator", integrator).Set("integrator_steps", static_cast<double>(status.statistics.steps));
-    summary.Set("status", status.reason == SimulationStatus::kManoeuvreComplete ? "complete" : "end_time");
-    summary.Set("model_family", EnumToString(kFamilyTable, model.family()));
-    summary.Set("rpm_rps", status.revolutions > 0 ? Json(status.revolutions) : Json());
+    RunManoeuvre(*loaded.ship, *loaded.set, *loaded.model, manoeuvre, options, &result);
   }
   py::list notes;
-  for (const std::string& n : status.notes) notes.append(n);
-  return py::make_tuple(std::move(run), ToPython(summary), result.report, notes);
+  for (const std::string& n : result.status.notes) notes.append(n);
+  return py::make_tuple(std::move(result.run), ToPython(result.summary), result.characteristics_text, notes);
 }
 
-// ---- fit -----------------------------------------------------------------------------------------
-std::string Today() {
-  std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[16];
-  std::strftime(buf, sizeof(buf), "%Y-%m-%d", &tm);
-  return buf;
-}
-
+// ---- fit: the library's fit workflow (shipfit/workflows/fit.h) ---------------------------------
 std::vector<Trial> Trials(const std::vector<std::pair<std::string, Trajectory>>& trials) {
   std::vector<Trial> out;
   for (const auto& [file, data] : trials) out.push_back(PrepareTrial(file, data));
@@ -306,144 +299,103 @@ std::vector<Trial> Trials(const std::vector<std::pair<std::string, Trajectory>>&
   return out;
 }
 
+// A Python callback called from a library loop: the first Python exception is kept (the loop is
+// asked to stop through `cancel`) and raised again once the library has returned.
+struct PythonCallback {
+  py::object function;
+  std::shared_ptr<std::optional<py::error_already_set>> error = std::make_shared<std::optional<py::error_already_set>>();
+  void Call(int iteration, double cost) const {
+    py::gil_scoped_acquire gil;
+    if (error->has_value()) return;
+    try {
+      function(iteration, cost);
+    } catch (py::error_already_set& e) {
+      *error = std::move(e);
+    }
+  }
+  void RaiseIfFailed() const {
+    if (error->has_value()) {
+      py::error_already_set e = std::move(**error);
+      error->reset();
+      throw e;
+    }
+  }
+};
+
+py::dict CoefficientDict(const FittedCoefficient& f) {
+  py::dict c;
+  c["name"] = f.name;
+  c["start"] = f.start;
+  c["value"] = f.value;
+  c["std_error"] = f.std_error >= 0 ? py::object(py::float_(f.std_error)) : py::object(py::none());
+  c["at_bound"] = f.at_bound;
+  return c;
+}
+
 py::dict Fit(const Database& db, const std::string& ship_id, const std::string& set_name,
-             const std::vector<std::pair<std::string, Trajectory>>& trial_data, const std::vector<std::string>& free,
-             const std::string& shooting, const std::string& sigma, const std::map<std::string, double>& priors,
-             const std::map<std::string, std::pair<double, double>>& bounds, const py::object& rpm,
-             const py::object& wind, const py::object& current, const std::string& initial_state,
-             int max_iterations, double step, int threads, bool verbose) {
-  Database tuned = db;
-  Ship& ship = tuned.FindShip(ship_id);
-  CoefficientSet& set = ship.FindSet(set_name);
-  const std::shared_ptr<const Model> model_ptr = BuildModel(ship, set, ModelOptions());
-  const Model& model = *model_ptr;
-  const std::string file = db.path;
-
-  // As tools/commands/fit.cc: names, bounds (stored convention), priors around the start value.
-  std::vector<std::string> free_names;
-  for (const std::string& name : free) {
-    if (set.Find(name) == nullptr) {
-      throw InputError("--free: coefficient '" + name + "' is not in set '" + set.name + "' of ship '" + ship.id +
-                       "' (" + file + ")");
-    }
-    if (std::find(free_names.begin(), free_names.end(), name) != free_names.end()) {
-      throw InputError("--free: '" + name + "' twice");
-    }
-    free_names.push_back(name);
+             const std::vector<std::pair<std::string, Trajectory>>& trial_data, const FitSetupOptions& setup_in,
+             const py::object& rpm, const py::object& wind, const py::object& current, const std::string& initial_state,
+             double initial_window, int max_iterations, double step, double reference_speed, int threads,
+             bool verbose, int digits, const std::string& command, const py::object& progress) {
+  const Ship& ship = db.FindShip(ship_id);
+  const CoefficientSet& set = ship.FindSet(set_name);
+  FitWorkflowOptions options;
+  options.setup = setup_in;
+  options.setup.where = " of ship '" + ship.id + "' (" + db.path + ")";
+  {
+    // The setup's errors first, as `shipfit fit` reports them.
+    IdentificationOptions scratch;
+    MakeFitConfig(*BuildModel(ship, set, ModelOptions()), set, options.setup);
+    ApplyFitSetup(options.setup, &scratch);
   }
-  if (free_names.empty()) throw InputError("--free selects no coefficient");
-  FitConfig config;
-  config.free = free_names;
-  std::vector<double> start = model.parameters();
-  for (const auto& [name, range] : bounds) {
-    const int idx = model.IndexOf(name);
-    if (idx < 0) throw InputError("--bound: coefficient '" + name + "' is not in the set");
-    const auto [lo, hi] = range;
-    if (!(lo < hi)) throw InputError("--bound: '" + name + "': contradictory bounds (LO must be below HI)");
-    config.bounds[name] = model.ConventionSign(idx) > 0 ? std::make_pair(lo, hi) : std::make_pair(-hi, -lo);
-  }
-  for (const auto& [name, s] : priors) {
-    const int idx = model.IndexOf(name);
-    if (idx < 0) throw InputError("--prior: coefficient '" + name + "' is not in the set");
-    if (!(s > 0)) throw InputError("--prior: the sigma of '" + name + "' must be positive");
-    config.priors[name] = Prior{start[static_cast<std::size_t>(idx)], s};
-  }
-
-  IdentificationOptions options;
-  std::string why;
-  if (!options.sigmas.Parse(sigma, &why)) throw InputError("--sigma: " + why);
-  options.max_iterations = max_iterations;
-  options.threads = threads;
-  options.verbose = verbose;
-  if (shooting == "single") {
-    options.shooting = ShootingType::kSingle;
-  } else if (shooting == "auto") {
-    options.shooting = ShootingType::kAuto;
-  } else if (shooting.rfind("multiple:", 0) == 0 && ParseDecimal(shooting.substr(9), &options.segment_length)) {
-    if (!(options.segment_length >= 1.0 && options.segment_length <= 1e4)) {
-      throw InputError("--shooting: '" + shooting + "': the segment length must be in [1, 1e4] s");
-    }
-    options.shooting = ShootingType::kMultiple;
-  } else {
-    throw InputError("--shooting: '" + shooting + "' is not single, multiple:SEGMENT_S or auto");
-  }
-  options.inputs = Inputs(rpm, wind, current);
-  if (!EnumFromString(kInitialStateModeTable, initial_state, &options.initial_state)) {
+  IdentificationOptions& identification = options.identification;
+  identification.max_iterations = max_iterations;
+  identification.threads = threads;
+  identification.verbose = verbose;
+  identification.inputs = Inputs(rpm, wind, current);
+  if (!EnumFromString(kInitialStateModeTable, initial_state, &identification.initial_state)) {
     throw InputError("--initial-state: '" + initial_state + "' is not estimated, measured or prior");
   }
+  identification.initial_window = initial_window;
   if (!(step > 0) || !std::isfinite(step) || step > 60) throw InputError("--step must be in (0, 60] s");
-  options.max_step = step;
-  if (!options.IsValid(&why)) throw InputError(why);
-
+  identification.max_step = step;
+  if (reference_speed < 0 || !std::isfinite(reference_speed)) throw InputError("--reference-speed must be positive");
+  if (reference_speed > 0) {
+    identification.reference = ReferenceSpeedSource::kGiven;
+    identification.reference_speed = reference_speed;
+  }
+  ApplyFitSetup(options.setup, &identification);
+  std::string why;
+  if (!identification.IsValid(&why)) throw InputError(why);
+  options.command = command;
+  options.write_back.value_digits = digits;
+  PythonCallback callback{progress};
+  if (!progress.is_none()) {
+    identification.progress = [&callback](int iteration, double cost) { callback.Call(iteration, cost); };
+    identification.cancel = [&callback] { return callback.error->has_value(); };
+  }
   const std::vector<Trial> trials = Trials(trial_data);
-  std::vector<double> parameters = start;
-  IdentificationSummary summary;
+  FitWorkflowResult result;
   {
     py::gil_scoped_release release;
-    Identify(model, trials, config, options, &parameters, &summary);
+    RunFitWorkflow(db, ship.id, set.name, trials, options, &result);
   }
+  callback.RaiseIfFailed();
 
-  auto stored = [&](int idx, double internal) { return internal * model.ConventionSign(idx); };
-  py::list coefficients;
-  std::string trial_files;
-  for (const auto& t : trials) trial_files += (trial_files.empty() ? "" : " ") + t.file;
-  for (const auto& e : summary.coefficients) {
-    py::dict c;
-    c["name"] = e.name;
-    c["start"] = stored(e.index, e.start);
-    c["value"] = stored(e.index, e.value);
-    c["std_error"] = e.std_error >= 0 ? py::object(py::float_(e.std_error)) : py::object(py::none());
-    c["at_bound"] = e.at_bound;
-    coefficients.append(c);
-    // The tuned database, as tools/commands/fit.cc writes it back (the value in full precision).
-    Coefficient* coefficient = set.Find(e.name);
-    coefficient->quantity = Quantity::FromValue(stored(e.index, e.value));
-    if (e.std_error >= 0) {
-      char buf[32];
-      std::snprintf(buf, sizeof(buf), "%.3g", e.std_error);
-      coefficient->std_error = Quantity{buf, 0.0};
-      ParseDouble(buf, &coefficient->std_error->value);
-    }
-    coefficient->provenance = Provenance::kFitted;
-    coefficient->date = Today();
-    coefficient->source = "shipfit fit to " + trial_files;
-  }
+  const IdentificationSummary& summary = result.summary;
   py::dict out;
+  py::list coefficients;
+  for (const FittedCoefficient& f : result.fitted) coefficients.append(CoefficientDict(f));
   out["coefficients"] = coefficients;
   out["converged"] = summary.converged;
   out["usable"] = summary.usable;
-  out["termination"] = summary.termination;
-  out["message"] = summary.message;
-  out["shooting"] = summary.shooting;
-  out["initial_cost"] = summary.initial_cost;
-  out["final_cost"] = summary.final_cost;
-  out["iterations"] = summary.iterations;
-  out["time_s"] = summary.seconds;
-  out["condition_number"] = summary.condition_number;
-  out["reference_speed"] = summary.reference_speed;
-  out["model_family"] = EnumToString(kFamilyTable, model.family());
-  py::list notes;
-  for (const std::string& n : summary.notes) notes.append(n);
-  out["notes"] = notes;
-  py::list trial_reports;
-  for (const TrialReport& t : summary.trials) {
-    py::dict r;
-    r["file"] = t.file;
-    r["diverged"] = t.diverged;
-    py::dict before, after;
-    for (const auto& info : ChannelTable()) {
-      const int c = static_cast<int>(info.channel);
-      if (t.rms_before[c] >= 0) before[info.column] = t.rms_before[c] / info.to_si;
-      if (t.rms_after[c] >= 0) after[info.column] = t.rms_after[c] / info.to_si;
-    }
-    r["rms_before"] = before;
-    r["rms_after"] = after;
-    r["resimulated"] = t.resimulated;
-    trial_reports.append(r);
-  }
-  out["trials"] = trial_reports;
   out["summary"] = summary.BriefReport();
-  out["database"] = std::move(tuned);
+  out["start"] = result.start_note;
+  py::list resimulated;
+  for (const TrialReport& t : summary.trials) resimulated.append(py::make_tuple(t.file, t.resimulated));
+  out["resimulated"] = resimulated;
+  out["report"] = ToPython(result.report);
+  out["database"] = std::move(result.database);
   return out;
 }
 
@@ -451,7 +403,8 @@ py::dict Fit(const Database& db, const std::string& ship_id, const std::string& 
 py::object PredictShip(const Database& db, const std::string& ship_id, const std::string& set_name,
                        const std::vector<std::pair<std::string, Trajectory>>& trial_data, const py::object& rpm,
                        const py::object& wind, const py::object& current, const std::string& closed_loop,
-                       double initial_window, const std::string& integrator, double tolerance, double reference_speed) {
+                       double initial_window, const std::string& integrator, double tolerance, double reference_speed,
+                       const std::string& command) {
   const Loaded loaded = Load(db, ship_id, set_name, false);
   PredictionOptions options;
   options.inputs = Inputs(rpm, wind, current);
@@ -472,10 +425,155 @@ py::object PredictShip(const Database& db, const std::string& ship_id, const std
   Json json;
   {
     py::gil_scoped_release release;
-    Predict(*loaded.model, trials, options, &summary);
+    try {
+      Predict(*loaded.model, trials, options, &summary);
+    } catch (const InputError& e) {
+      throw InputError(loaded.file + ": " + e.what());
+    }
     json = summary.ToJson();
   }
+  // PRED.json's keys besides the summary, as tools/commands/predict.cc sets them.
+  json.Set("ship", loaded.ship->id).Set("set", loaded.set->name).Set("closed_loop", closed_loop);
+  json.Set("initial_window_s", initial_window).Set("command", command);
+  json.Set("shipfit", std::string(SHIPFIT_VERSION_STRING));
   return ToPython(json);
+}
+
+// ---- sensitivity and uncertainty: the library's analyses and their documents ---------------------
+void CheckCoefficientNames(const Loaded& loaded, const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    if (loaded.set->Find(name) == nullptr) {
+      throw InputError("--coefficients: '" + name + "' is not in set '" + loaded.set->name + "' of ship '" +
+                       loaded.ship->id + "' (" + loaded.file + ")");
+    }
+  }
+}
+
+py::object Sensitivity(const Database& db, const std::string& ship_id, const std::string& set_name,
+                       const std::string& manoeuvre_text, const std::vector<std::string>& coefficients,
+                       const std::vector<std::string>& metrics, double relative_step, double tolerance,
+                       const py::object& rpm, const py::object& wind, const py::object& current, int threads,
+                       bool drift_correction, const std::string& command) {
+  const Loaded loaded = Load(db, ship_id, set_name, drift_correction);
+  const ManoeuvreSpec manoeuvre = ManoeuvreSpec::Parse(manoeuvre_text);
+  CheckRudderOrders(manoeuvre, *loaded.model, "(" + loaded.file + ", ship '" + loaded.ship->id + "')");
+  SensitivityOptions options;
+  options.coefficients = coefficients;
+  CheckCoefficientNames(loaded, coefficients);
+  options.metrics = metrics;
+  options.relative_step = relative_step;
+  options.simulation.integrator.tolerance = tolerance;
+  options.simulation.inputs = Inputs(rpm, wind, current);
+  options.threads = threads;
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  SensitivitySummary summary;
+  Json document;
+  {
+    py::gil_scoped_release release;
+    ComputeSensitivity(*loaded.model, manoeuvre, options, &summary);
+    document = SensitivityDocument(*loaded.ship, *loaded.set, manoeuvre, options, summary, command);
+  }
+  return ToPython(document);
+}
+
+py::object Uncertainty(const Database& db, const std::string& ship_id, const std::string& set_name,
+                       const std::string& manoeuvre_text, int samples, const py::object& sigma,
+                       const py::object& from_fit, const std::string& from_fit_name,
+                       const std::vector<std::string>& coefficients, const std::vector<std::string>& metrics,
+                       std::uint64_t seed, int threads, double tolerance, const py::object& rpm,
+                       const py::object& wind, const py::object& current, bool drift_correction,
+                       const std::string& command) {
+  // The command's checks, in its order (tools/commands/uncertainty.cc).
+  const bool have_fit = !from_fit.is_none();
+  const bool have_sigma = !sigma.is_none();
+  if (have_fit && have_sigma) throw InputError("give either from_fit (a FIT.json) or sigma (REL), not both");
+  if (!have_fit && !have_sigma) throw InputError("give from_fit (a FIT.json) or sigma (REL)");
+  double relative_sigma = 0.0;
+  if (have_sigma) {
+    relative_sigma = sigma.cast<double>();
+    if (!(relative_sigma > 0 && relative_sigma <= 1)) {
+      throw InputError("--sigma: '" + FormatDouble(relative_sigma) + "' is not a relative sigma in (0, 1]");
+    }
+  }
+  if (have_fit && !coefficients.empty()) {
+    throw InputError("--coefficients applies to --sigma only: with --from-fit the fitted coefficients vary");
+  }
+  UncertaintyOptions options;
+  options.samples = samples;
+  options.seed = seed;
+  options.threads = threads;
+  options.metrics = metrics;
+  options.simulation.integrator.tolerance = tolerance;
+  options.simulation.inputs = Inputs(rpm, wind, current);
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  const Loaded loaded = Load(db, ship_id, set_name, drift_correction);
+  const ManoeuvreSpec manoeuvre = ManoeuvreSpec::Parse(manoeuvre_text);
+  CheckRudderOrders(manoeuvre, *loaded.model, "(" + loaded.file + ", ship '" + loaded.ship->id + "')");
+  CoefficientDistribution distribution;
+  if (have_fit) {
+    // FIT.json as a file path (str) or as the dict (FitResult.report, json.load()).
+    const Json fit = py::isinstance<py::str>(from_fit)
+                         ? Json::Parse(ReadFile(from_fit.cast<std::string>()), from_fit.cast<std::string>())
+                         : Json::Parse(py::module_::import("json").attr("dumps")(from_fit).cast<std::string>(),
+                                       from_fit_name);
+    distribution = DistributionFromFit(*loaded.model, *loaded.ship, *loaded.set, fit, from_fit_name);
+  } else {
+    CheckCoefficientNames(loaded, coefficients);
+    distribution = RelativeSigmaDistribution(*loaded.model, relative_sigma, coefficients);
+  }
+  UncertaintySummary summary;
+  UncertaintyDocumentOptions document_options;
+  document_options.command = command;
+  if (have_fit) document_options.from_fit = from_fit_name;
+  else document_options.sigma = relative_sigma;
+  Json document;
+  {
+    py::gil_scoped_release release;
+    PropagateUncertainty(*loaded.model, manoeuvre, distribution, options, &summary);
+    document = UncertaintyDocument(*loaded.model, *loaded.ship, *loaded.set, manoeuvre, distribution, options,
+                                   summary, document_options);
+  }
+  return ToPython(document);
+}
+
+// ---- verification: verify, gci, fill ----------------------------------------------------------
+py::object Verify(const Database& db, const std::string& ship_id, const std::string& set_name,
+                  const std::string& manoeuvre_text, const std::string& steps, const std::vector<std::string>& metrics,
+                  double speed, double sample, const py::object& rpm, const py::object& wind,
+                  const py::object& current, bool drift_correction) {
+  StepConvergenceOptions options;
+  options.steps = ParseConvergenceSteps(steps);
+  options.metrics = metrics;
+  options.approach_speed = speed;
+  options.sample = sample;
+  const Loaded loaded = Load(db, ship_id, set_name, drift_correction);
+  const ManoeuvreSpec spec = ManoeuvreSpec::Parse(manoeuvre_text);
+  CheckRudderOrders(spec, *loaded.model, "(" + loaded.file + ", ship '" + loaded.ship->id + "')");
+  options.inputs = Inputs(rpm, wind, current);
+  StepConvergenceResult result;
+  {
+    py::gil_scoped_release release;
+    RunStepConvergence(*loaded.ship, *loaded.set, *loaded.model, spec, options, &result);
+  }
+  return py::make_tuple(ToPython(result.document), result.report);
+}
+
+py::tuple Gci(double fine, double medium, double coarse, double r21, double r32, double fs, double formal_order) {
+  ConvergenceOptions options;
+  options.safety_factor = fs;
+  options.formal_order = formal_order;
+  ThreeSolutionResult result;
+  RunThreeSolutionStudy({fine, medium, coarse, r21, r32}, options, &result);
+  return py::make_tuple(ToPython(result.document), result.report);
+}
+
+py::tuple Fill(const Database& db, const std::string& ship_id, const FillTextOptions& text) {
+  const FillOptions options = ParseFillOptions(text);
+  FillWorkflowResult result;
+  RunFillWorkflow(db, ship_id, options, &result);
+  return py::make_tuple(ToPython(result.document), result.report, std::move(result.database));
 }
 
 template <typename E, std::size_t N>
@@ -701,12 +799,43 @@ PYBIND11_MODULE(_shipfit, m) {
   m.def("simulate", &SimulateShip, py::arg("database"), py::arg("ship"), py::arg("set"), py::arg("manoeuvre"),
         py::arg("speed"), py::arg("rpm"), py::arg("wind"), py::arg("current"), py::arg("integrator"),
         py::arg("tolerance"), py::arg("step"), py::arg("sample"), py::arg("duration"), py::arg("drift_correction"),
-        py::arg("neutral_rudder"), py::arg("command"));
-  m.def("fit", &Fit, py::arg("database"), py::arg("ship"), py::arg("set"), py::arg("trials"), py::arg("free"),
-        py::arg("shooting"), py::arg("sigma"), py::arg("priors"), py::arg("bounds"), py::arg("rpm"), py::arg("wind"),
-        py::arg("current"), py::arg("initial_state"), py::arg("max_iterations"), py::arg("step"), py::arg("threads"),
-        py::arg("verbose"));
+        py::arg("neutral_rudder"), py::arg("command"), py::arg("rudder"), py::arg("noise"), py::arg("seed"));
+  py::class_<FitSetupOptions>(m, "FitSetupOptions", "The fit's settings as text, as `shipfit fit` takes them.")
+      .def(py::init<>())
+      .def_readwrite("free", &FitSetupOptions::free)
+      .def_readwrite("fixed", &FitSetupOptions::fixed)
+      .def_readwrite("bounds", &FitSetupOptions::bounds)
+      .def_readwrite("prior_sigma", &FitSetupOptions::prior_sigma)
+      .def_readwrite("priors", &FitSetupOptions::priors)
+      .def_readwrite("loss", &FitSetupOptions::loss)
+      .def_readwrite("shooting", &FitSetupOptions::shooting)
+      .def_readwrite("sigma", &FitSetupOptions::sigma)
+      .def_readwrite("start", &FitSetupOptions::start);
+  m.def("fit", &Fit, py::arg("database"), py::arg("ship"), py::arg("set"), py::arg("trials"), py::arg("setup"),
+        py::arg("rpm"), py::arg("wind"), py::arg("current"), py::arg("initial_state"), py::arg("initial_window"),
+        py::arg("max_iterations"), py::arg("step"), py::arg("reference_speed"), py::arg("threads"),
+        py::arg("verbose"), py::arg("digits"), py::arg("command"), py::arg("progress"));
   m.def("predict", &PredictShip, py::arg("database"), py::arg("ship"), py::arg("set"), py::arg("trials"),
         py::arg("rpm"), py::arg("wind"), py::arg("current"), py::arg("closed_loop"), py::arg("initial_window"),
-        py::arg("integrator"), py::arg("tolerance"), py::arg("reference_speed"));
+        py::arg("integrator"), py::arg("tolerance"), py::arg("reference_speed"), py::arg("command"));
+  m.def("sensitivity", &Sensitivity, py::arg("database"), py::arg("ship"), py::arg("set"), py::arg("manoeuvre"),
+        py::arg("coefficients"), py::arg("metrics"), py::arg("relative_step"), py::arg("tolerance"), py::arg("rpm"),
+        py::arg("wind"), py::arg("current"), py::arg("threads"), py::arg("drift_correction"), py::arg("command"));
+  m.def("uncertainty", &Uncertainty, py::arg("database"), py::arg("ship"), py::arg("set"), py::arg("manoeuvre"),
+        py::arg("samples"), py::arg("sigma"), py::arg("from_fit"), py::arg("from_fit_name"), py::arg("coefficients"),
+        py::arg("metrics"), py::arg("seed"), py::arg("threads"), py::arg("tolerance"), py::arg("rpm"),
+        py::arg("wind"), py::arg("current"), py::arg("drift_correction"), py::arg("command"));
+  m.def("verify", &Verify, py::arg("database"), py::arg("ship"), py::arg("set"), py::arg("manoeuvre"),
+        py::arg("steps"), py::arg("metrics"), py::arg("speed"), py::arg("sample"), py::arg("rpm"), py::arg("wind"),
+        py::arg("current"), py::arg("drift_correction"));
+  m.def("gci", &Gci, py::arg("fine"), py::arg("medium"), py::arg("coarse"), py::arg("r21"), py::arg("r32"),
+        py::arg("fs"), py::arg("formal_order"));
+  py::class_<FillTextOptions>(m, "FillTextOptions", "The settings of `shipfit fill` as text.")
+      .def(py::init<>())
+      .def_readwrite("method", &FillTextOptions::method)
+      .def_readwrite("only", &FillTextOptions::only)
+      .def_readwrite("set", &FillTextOptions::set)
+      .def_readwrite("lift_slope", &FillTextOptions::lift_slope)
+      .def_readwrite("mmg_nonlinear", &FillTextOptions::mmg_nonlinear);
+  m.def("fill", &Fill, py::arg("database"), py::arg("ship"), py::arg("options"));
 }

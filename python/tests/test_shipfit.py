@@ -1,6 +1,7 @@
 """The Python package against the library and the command line (docs/python.md)."""
 import json
 import math
+import pathlib
 import subprocess
 import threading
 import time
@@ -230,3 +231,209 @@ def test_fit_equals_cli_fit(tool, tmp_path):
     for c in result.coefficients:
         assert cli_set[c["name"]].value == float("%.7g" % c["value"])  # the command writes 7 digits
         assert cli_set[c["name"]].provenance == result.database.ships[0].sets[0][c["name"]].provenance == "fitted"
+
+
+# ---- JSON documents against the command line's files -------------------------------------------
+# Keys that differ between two runs of the same computation: the command line, the clock.
+_VOLATILE = {"command", "time_s", "seconds"}
+
+
+def _same_document(ours, cli, where=""):
+    """FIT/SENS/UQ/VERIFY/GCI JSON equality as Json::Dump writes numbers, but for volatile keys."""
+    if isinstance(cli, dict):
+        assert isinstance(ours, dict), where
+        assert set(ours) == set(cli), f"{where}: keys {sorted(set(ours) ^ set(cli))}"
+        for k in cli:
+            if k not in _VOLATILE:
+                _same_document(ours[k], cli[k], f"{where}.{k}")
+    elif isinstance(cli, list):
+        assert isinstance(ours, list) and len(ours) == len(cli), where
+        for i, (a, b) in enumerate(zip(ours, cli)):
+            _same_document(a, b, f"{where}[{i}]")
+    else:
+        _same_json(ours, cli, where)
+
+
+def _cli_json(tool, args, path):
+    subprocess.run([tool] + args, check=True, capture_output=True)
+    return json.loads(path.read_text())
+
+
+# ---- rudder callable --------------------------------------------------------------------------
+def test_constant_rudder_callable_equals_turn35():
+    turn = shipfit.simulate(MARINER, manoeuvre="turn:35")
+    calls = []
+
+    def hard_over(t, state):
+        calls.append(t)
+        assert set(state) == {"u", "v", "r", "x", "y", "psi", "delta"}
+        return 35.0
+
+    run = shipfit.simulate(MARINER, manoeuvre="turn:35", rudder=hard_over)
+    assert len(calls) > 100
+    assert run.to_csv().splitlines()[-5:] == turn.to_csv().splitlines()[-5:]
+    for column in turn.columns:
+        assert np.array_equal(run[column], turn[column]), column
+    assert run.characteristics["tactical_diameter_m"] == turn.characteristics["tactical_diameter_m"]
+
+
+def test_python_autopilot_holds_a_heading():
+    target = 30.0
+
+    def autopilot(t, state):  # P on the heading error, D on the yaw rate [deg]
+        return -3.0 * (state["psi"] - target) - 20.0 * state["r"]
+
+    run = shipfit.simulate(MARINER, manoeuvre=autopilot, duration=600.0)
+    assert run.characteristics["status"] == "end_time"
+    assert abs(run.psi[-1] - target) < 1.0
+    assert abs(run.r[-1]) < 1e-4
+    # Steady: the command -3 (psi - target) is the Mariner's neutral rudder angle (about -1.1 deg).
+    assert run.psi[-1] - target == pytest.approx(-run.delta[-1] / 3.0, abs=1e-5)
+    assert run.comment("manoeuvre") == "python:autopilot" and run.characteristics["manoeuvre"] == "python:autopilot"
+    assert np.max(np.abs(run["delta_c_deg"])) <= 40.0  # the rudder limit clips the command
+    with pytest.raises(shipfit.InputError, match="duration"):
+        shipfit.simulate(MARINER, manoeuvre=autopilot)
+
+
+def test_rudder_callable_errors_propagate():
+    def broken(t, state):
+        if t > 5:
+            raise ZeroDivisionError("autopilot fault")
+        return 0.0
+
+    with pytest.raises(ZeroDivisionError, match="autopilot fault"):
+        shipfit.simulate(MARINER, manoeuvre="turn:35", rudder=broken)
+    with pytest.raises(shipfit.InputError, match="not a number"):
+        shipfit.simulate(MARINER, manoeuvre="turn:35", rudder=lambda t, s: "hard over")
+
+
+def test_simulations_from_two_threads_equal_the_serial_ones():
+    db = shipfit.Database.load(MARINER)
+    manoeuvres = [f"zigzag:{d}/{d}" for d in (5, 10, 15, 20)] + [f"turn:{d}" for d in (10, 20, 30, 35)]
+    serial = {m: shipfit.simulate(db, manoeuvre=m).to_csv() for m in manoeuvres}
+    results = {}
+
+    def work(names):
+        for m in names:
+            results[m] = shipfit.simulate(db, manoeuvre=m).to_csv()
+
+    threads = [threading.Thread(target=work, args=(manoeuvres[i::2],)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results == serial
+
+
+# ---- fit: the workflow's FIT.json --------------------------------------------------------------
+def test_fit_report_equals_cli_fit_json_and_progress(tool, tmp_path):
+    truth = shipfit.Database.load(MARINER)
+    truth.ships[0].sets[0]["Nr"].value *= 1.1
+    trial_path = tmp_path / "zz20.csv"
+    shipfit.simulate(truth, manoeuvre="zigzag:20/20", duration=300.0).to_csv(trial_path)
+    report = tmp_path / "fit.json"
+    cli = _cli_json(tool, ["fit", "--ship", MARINER, "--trial", str(trial_path), "--free", "Nr,Nv", "--shooting",
+                           "single", "--threads", "1", "--out", str(tmp_path / "tuned.xml"), "--report", str(report),
+                           "--quiet"], report)
+    seen = []
+    result = shipfit.fit(MARINER, [str(trial_path)], free="Nr,Nv", shooting="single", digits=7,
+                         progress=lambda i, cost: seen.append((i, cost)))
+    _same_document(result.report, cli)
+    assert seen and all(c >= 0 for _, c in seen)
+    assert min(c for _, c in seen) == pytest.approx(cli["final_cost"], rel=1e-6)
+    # digits=7: the tuned database is the command's, text for text (values, errors, provenance).
+    cli_set = shipfit.Database.load(str(tmp_path / "tuned.xml")).ships[0].sets[0]
+    ours_set = result.database.ships[0].sets[0]
+    for c in cli_set.coefficients:
+        k = ours_set[c.name]
+        assert (k.text, k.provenance, k.source, k.std_error) == (c.text, c.provenance, c.source, c.std_error), c.name
+
+
+def test_fit_progress_exception_stops_the_fit():
+    run = shipfit.simulate(MARINER, manoeuvre="zigzag:10/10", duration=200.0)
+
+    def stop(iteration, cost):
+        raise KeyboardInterrupt("enough")
+
+    with pytest.raises(KeyboardInterrupt, match="enough"):
+        shipfit.fit(MARINER, [run.to_trial()], free=["Nr"], shooting="single", progress=stop)
+
+
+def test_fit_bad_bound_raises_the_cli_message():
+    run = shipfit.simulate(MARINER, manoeuvre="turn:35", duration=60.0)
+    with pytest.raises(shipfit.InputError, match="--bound"):
+        shipfit.fit(MARINER, [run.to_trial()], free=["Nr"], bounds={"Nr": (1.0, -1.0)})
+
+
+# ---- sensitivity, uncertainty --------------------------------------------------------------------
+def test_sensitivity_equals_cli_sens_json(tool, tmp_path):
+    path = tmp_path / "sens.json"
+    cli = _cli_json(tool, ["sensitivity", "--ship", MARINER, "--manoeuvre", "turn:35", "--coefficients", "Nr,Nd",
+                           "--metrics", "advance_m,tactical_diameter_m", "--threads", "1", "--summary", str(path)],
+                    path)
+    ours = shipfit.sensitivity(MARINER, manoeuvre="turn:35", coefficients=["Nr", "Nd"],
+                               metrics="advance_m,tactical_diameter_m", threads=1)
+    _same_document(ours, cli)
+    assert len(ours["elasticities"]) == 4
+    with pytest.raises(shipfit.InputError, match="'Nxyz' is not in set"):
+        shipfit.sensitivity(MARINER, coefficients=["Nxyz"])
+
+
+def test_uncertainty_equals_cli_uq_json(tool, tmp_path):
+    path = tmp_path / "uq.json"
+    cli = _cli_json(tool, ["uncertainty", "--ship", MARINER, "--manoeuvre", "turn:35", "--sigma", "0.05",
+                           "--coefficients", "Nr,Nv", "--samples", "20", "--seed", "7", "--threads", "2",
+                           "--summary", str(path)], path)
+    ours = shipfit.uncertainty(MARINER, manoeuvre="turn:35", sigma=0.05, coefficients="Nr,Nv", samples=20, seed=7,
+                               threads=2)
+    _same_document(ours, cli)
+    assert ours["metrics"]["tactical_diameter_m"]["std"] > 0
+    with pytest.raises(shipfit.InputError, match="not both"):
+        shipfit.uncertainty(MARINER, sigma=0.05, from_fit="fit.json", samples=10)
+    with pytest.raises(shipfit.InputError, match="relative sigma"):
+        shipfit.uncertainty(MARINER, sigma=2.0, samples=10)
+
+
+# ---- verification ---------------------------------------------------------------------------------
+def test_verify_equals_cli_verify_json(tool, tmp_path):
+    path = tmp_path / "verify.json"
+    cli = _cli_json(tool, ["verify", "--ship", MARINER, "--manoeuvre", "turn:35", "--steps", "0.4,0.8,1.6",
+                           "--metrics", "advance_m,tactical_diameter_m", "--summary", str(path)], path)
+    ours = shipfit.verify(MARINER, manoeuvre="turn:35", steps=[0.4, 0.8, 1.6], metrics=["advance_m",
+                                                                                        "tactical_diameter_m"])
+    _same_document(ours, cli)
+    with pytest.raises(shipfit.InputError, match="--steps"):
+        shipfit.verify(MARINER, steps="1.6,0.8,0.4")
+
+
+def test_gci_equals_cli_gci_json(tool, tmp_path):
+    path = tmp_path / "gci.json"
+    cli = _cli_json(tool, ["gci", "--fine", "0.9705", "--medium", "0.96854", "--coarse", "0.96178", "--r21", "2",
+                           "--r32", "2", "--summary", str(path)], path)
+    ours = shipfit.gci(0.9705, 0.96854, 0.96178, 2, 2)
+    _same_document(ours, cli)
+    with pytest.raises(shipfit.InputError):
+        shipfit.gci(1.0, 0.9, 0.8, 1.0, 2.0)
+
+
+def test_fill_equals_cli_fill(tool, tmp_path):
+    out = tmp_path / "filled.xml"
+    example = str(pathlib.Path(MARINER).parent / "kvlcc2-bare.xml")
+    subprocess.run([tool, "fill", "--ship", example, "--out", str(out)], check=True, capture_output=True)
+    result = shipfit.fill(example)
+    assert result.report["filled"]
+    cli = shipfit.Database.load(str(out))
+    for s_ours, s_cli in zip(result.database.ships[0].sets, cli.ships[0].sets):
+        assert [(c.name, c.text) for c in s_ours.coefficients] == [(c.name, c.text) for c in s_cli.coefficients]
+    result.save(tmp_path / "py.xml")
+    with pytest.raises(shipfit.InputError, match="--method"):
+        shipfit.fill(example, method="nonsense")
+
+
+def test_predict_equals_cli_pred_json(tool, tmp_path):
+    trial = tmp_path / "zz.csv"
+    shipfit.simulate(MARINER, manoeuvre="zigzag:10/10").to_csv(trial)
+    path = tmp_path / "pred.json"
+    cli = _cli_json(tool, ["predict", "--ship", MARINER, "--trial", str(trial), "--report", str(path)], path)
+    ours = shipfit.predict(MARINER, [str(trial)])
+    _same_document(ours, cli)

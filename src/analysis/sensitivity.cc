@@ -233,7 +233,7 @@ bool SimulateMetrics(const Model& model, const ManoeuvreSpec& spec, const Simula
 SimulationConfig SensitivitySimulationConfig() {
   SimulationConfig config;
   config.integrator.type = IntegratorType::kDormandPrince;
-  config.integrator.tolerance = 1e-9;
+  config.integrator.tolerance = kSensitivityTolerance;
   config.duration = 0.0;
   config.sample = 1.0;
   config.extra_channels = false;
@@ -261,39 +261,32 @@ bool SensitivityOptions::IsValid(std::string* why) const {
   return IsValidForCharacteristics(simulation, why);
 }
 
-void ComputeSensitivity(const Model& model, const ManoeuvreSpec& spec, const SensitivityOptions& options,
-                        SensitivitySummary* summary) {
-  SHIPFIT_CHECK(summary != nullptr);
-  const auto start_time = std::chrono::steady_clock::now();
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError("sensitivity options: " + why);
+namespace {
 
-  // Coefficients, in set order, each once.
+// The coefficients to perturb as model indices, in set order, each once.
+std::vector<int> SensitivityIndices(const Model& model, const std::vector<std::string>& requested) {
   std::vector<int> indices;
-  if (options.coefficients.empty()) {
+  if (requested.empty()) {
     for (int i = 0; i < model.NumParameters(); ++i) indices.push_back(i);
-  } else {
-    for (const std::string& name : options.coefficients) {
-      const int idx = model.IndexOf(name);
-      if (idx < 0) {
-        throw InputError("coefficient '" + name + "' is not in the coefficient set (" + JoinComma(model.names()) + ")");
-      }
-      if (std::find(indices.begin(), indices.end(), idx) != indices.end()) {
-        throw InputError("coefficient '" + name + "' is given twice");
-      }
-      indices.push_back(idx);
+    return indices;
+  }
+  for (const std::string& name : requested) {
+    const int idx = model.IndexOf(name);
+    if (idx < 0) {
+      throw InputError("coefficient '" + name + "' is not in the coefficient set (" + JoinComma(model.names()) + ")");
     }
-    std::sort(indices.begin(), indices.end());
+    if (std::find(indices.begin(), indices.end(), idx) != indices.end()) {
+      throw InputError("coefficient '" + name + "' is given twice");
+    }
+    indices.push_back(idx);
   }
+  std::sort(indices.begin(), indices.end());
+  return indices;
+}
 
-  // Base run: defines the metrics and their base values.
-  const std::vector<double>& base = model.parameters();
-  Trajectory run;
-  Json base_json;
-  if (!SimulateCharacteristics(model, spec, options.simulation, base, &run, &base_json, &why)) {
-    throw InputError("the base run of " + spec.text + " failed: " + why);
-  }
-  const std::vector<std::string> metrics = SelectMetrics(base_json, spec, options.metrics);
+// The base values of the selected metrics; they must be finite since every entry is relative to them.
+std::vector<double> BaseMetricValues(const Json& base_json, const std::vector<std::string>& metrics,
+                                     const ManoeuvreSpec& spec) {
   const std::map<std::string, double> base_all = NumericMetrics(base_json);
   std::vector<double> base_values;
   for (const std::string& name : metrics) {
@@ -301,22 +294,27 @@ void ComputeSensitivity(const Model& model, const ManoeuvreSpec& spec, const Sen
     if (!std::isfinite(value)) throw InputError("metric '" + name + "' is not finite in the base run of " + spec.text);
     base_values.push_back(value);
   }
+  return base_values;
+}
 
-  // Four runs per coefficient: p + h, p - h, (1 - f) p, (1 + f) p (the last two not for p = 0).
+// One perturbed simulation. Not every slot is run (the +-f runs are pointless for a zero coefficient);
+// a failed run keeps its reason for the entries' notes.
+struct PerturbedRun {
+  bool needed = false;
+  bool ok = false;
+  std::vector<double> values;
+  std::string why;
+};
+
+// Four runs per coefficient k in slots 4 k .. 4 k + 3: p + h, p - h, (1 - f) p, (1 + f) p (the last two not for
+// p = 0), run in parallel; each worker reuses its own trajectory.
+std::vector<PerturbedRun> RunPerturbations(const Model& model, const ManoeuvreSpec& spec,
+                                           const SensitivityOptions& options, const std::vector<std::string>& metrics,
+                                           const std::vector<int>& indices, const std::vector<double>& steps) {
+  const std::vector<double>& base = model.parameters();
   const int n = static_cast<int>(indices.size());
   const double f = options.tornado_fraction;
-  std::vector<double> steps(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) {
-    const double p = base[static_cast<std::size_t>(indices[static_cast<std::size_t>(k)])];
-    steps[static_cast<std::size_t>(k)] = p != 0.0 ? options.relative_step * std::abs(p) : options.zero_coefficient_step;
-  }
-  struct RunResult {
-    bool needed = false;
-    bool ok = false;
-    std::vector<double> values;
-    std::string why;
-  };
-  std::vector<RunResult> results(static_cast<std::size_t>(4 * n));
+  std::vector<PerturbedRun> results(static_cast<std::size_t>(4 * n));
   for (int k = 0; k < n; ++k) {
     const bool zero = base[static_cast<std::size_t>(indices[static_cast<std::size_t>(k)])] == 0.0;
     for (int j = 0; j < 4; ++j) results[static_cast<std::size_t>(4 * k + j)].needed = j < 2 || !zero;
@@ -324,7 +322,7 @@ void ComputeSensitivity(const Model& model, const ManoeuvreSpec& spec, const Sen
   const int threads = internal::WorkerCount(options.threads, 4 * n);
   std::vector<Trajectory> workspaces(static_cast<std::size_t>(threads));
   internal::ParallelFor(4 * n, threads, [&](int job, int worker) {
-    RunResult& r = results[static_cast<std::size_t>(job)];
+    PerturbedRun& r = results[static_cast<std::size_t>(job)];
     if (!r.needed) return;
     const int k = job / 4;
     const std::size_t idx = static_cast<std::size_t>(indices[static_cast<std::size_t>(k)]);
@@ -339,6 +337,105 @@ void ComputeSensitivity(const Model& model, const ManoeuvreSpec& spec, const Sen
     r.ok = SimulateMetrics(model, spec, options.simulation, p, metrics, &workspaces[static_cast<std::size_t>(worker)],
                            &r.values, &r.why);
   });
+  return results;
+}
+
+// The entry of coefficient `idx` (perturbed by `step`, runs[0..3] as in RunPerturbations) for metric number m:
+// central-difference derivative and elasticity, the +-f tornado values and their secant elasticity, and notes on
+// whatever could not be computed or looks unreliable.
+SensitivityEntry MakeEntry(const Model& model, int idx, double step, const PerturbedRun* runs, std::size_t m,
+                           const std::string& metric, double base_value, double f) {
+  const double pct = 100.0 * f;
+  const double p = model.parameters()[static_cast<std::size_t>(idx)];
+  const double sign = model.ConventionSign(idx);
+  const PerturbedRun& up = runs[0];
+  const PerturbedRun& down = runs[1];
+  const PerturbedRun& lo = runs[2];
+  const PerturbedRun& hi = runs[3];
+  SensitivityEntry e;
+  e.coefficient = model.names()[static_cast<std::size_t>(idx)];
+  e.metric = metric;
+  e.coefficient_value = sign * p;
+  e.step = step;
+  e.value = base_value;
+  std::vector<std::string> notes;
+  if (up.ok && down.ok) {
+    const double d = (up.values[m] - down.values[m]) / (2.0 * e.step);  // internal convention
+    e.derivative = sign * d;
+    if (p == 0.0) {
+      notes.push_back("coefficient is zero: elasticity undefined (derivative with absolute step " +
+                      FormatDouble(e.step) + ")");
+    } else if (e.value == 0.0) {
+      notes.push_back("metric is zero at the base: elasticity undefined");
+    } else {
+      e.elasticity = d * p / e.value;
+    }
+  } else {
+    notes.push_back("central difference failed: " + (up.ok ? down.why : up.why));
+  }
+  if (p != 0.0) {
+    if (lo.ok) e.minus = lo.values[m];
+    else notes.push_back("-" + Format("%g", pct) + " % run failed: " + lo.why);
+    if (hi.ok) e.plus = hi.values[m];
+    else notes.push_back("+" + Format("%g", pct) + " % run failed: " + hi.why);
+  }
+  if (e.minus && e.plus && p != 0.0 && e.value != 0.0) {
+    e.secant_elasticity = (*e.plus - *e.minus) / (2.0 * f * e.value);
+    if (e.elasticity) {
+      const double scale = std::max(std::abs(*e.elasticity), std::abs(*e.secant_elasticity));
+      if (std::abs(*e.elasticity - *e.secant_elasticity) > kSecantDisagreement * scale + kNegligibleElasticity) {
+        notes.push_back("the central difference (" + Format("%.3g", *e.elasticity) + ") and the +-" +
+                        Format("%g", pct) + " % secant (" + Format("%.3g", *e.secant_elasticity) +
+                        ") disagree: the metric may not be smooth in this coefficient");
+      }
+    }
+  }
+  std::string note;
+  for (const std::string& s : notes) note += (note.empty() ? "" : "; ") + s;
+  e.note = note;
+  return e;
+}
+
+// Ranks one metric's entries by |elasticity|, entries without one last in set order.
+void RankByElasticity(std::vector<SensitivityEntry>* block) {
+  std::stable_sort(block->begin(), block->end(), [](const SensitivityEntry& a, const SensitivityEntry& b) {
+    if (a.elasticity.has_value() != b.elasticity.has_value()) return a.elasticity.has_value();
+    if (!a.elasticity) return false;
+    return std::abs(*a.elasticity) > std::abs(*b.elasticity);
+  });
+  for (std::size_t r = 0; r < block->size(); ++r) {
+    if ((*block)[r].elasticity) (*block)[r].rank = static_cast<int>(r) + 1;
+  }
+}
+
+}  // namespace
+
+void ComputeSensitivity(const Model& model, const ManoeuvreSpec& spec, const SensitivityOptions& options,
+                        SensitivitySummary* summary) {
+  SHIPFIT_CHECK(summary != nullptr);
+  const auto start_time = std::chrono::steady_clock::now();
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("sensitivity options: " + why);
+  const std::vector<int> indices = SensitivityIndices(model, options.coefficients);
+
+  // Base run: defines the metrics and their base values.
+  const std::vector<double>& base = model.parameters();
+  Trajectory run;
+  Json base_json;
+  if (!SimulateCharacteristics(model, spec, options.simulation, base, &run, &base_json, &why)) {
+    throw InputError("the base run of " + spec.text + " failed: " + why);
+  }
+  const std::vector<std::string> metrics = SelectMetrics(base_json, spec, options.metrics);
+  const std::vector<double> base_values = BaseMetricValues(base_json, metrics, spec);
+
+  const int n = static_cast<int>(indices.size());
+  const double f = options.tornado_fraction;
+  std::vector<double> steps(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const double p = base[static_cast<std::size_t>(indices[static_cast<std::size_t>(k)])];
+    steps[static_cast<std::size_t>(k)] = p != 0.0 ? options.relative_step * std::abs(p) : options.zero_coefficient_step;
+  }
+  const std::vector<PerturbedRun> results = RunPerturbations(model, spec, options, metrics, indices, steps);
 
   SensitivitySummary out;
   out.metrics = metrics;
@@ -348,76 +445,20 @@ void ComputeSensitivity(const Model& model, const ManoeuvreSpec& spec, const Sen
   out.tornado_fraction = f;
   out.simulations = 1;
   out.failed_simulations = 0;
-  for (const RunResult& r : results) {
+  for (const PerturbedRun& r : results) {
     if (!r.needed) continue;
     ++out.simulations;
     if (!r.ok) ++out.failed_simulations;
   }
   for (int idx : indices) out.coefficients.push_back(model.names()[static_cast<std::size_t>(idx)]);
 
-  const double pct = 100.0 * f;
   for (std::size_t m = 0; m < metrics.size(); ++m) {
     std::vector<SensitivityEntry> block;
     for (int k = 0; k < n; ++k) {
-      const int idx = indices[static_cast<std::size_t>(k)];
-      const double p = base[static_cast<std::size_t>(idx)];
-      const double sign = model.ConventionSign(idx);
-      const RunResult& up = results[static_cast<std::size_t>(4 * k)];
-      const RunResult& down = results[static_cast<std::size_t>(4 * k + 1)];
-      const RunResult& lo = results[static_cast<std::size_t>(4 * k + 2)];
-      const RunResult& hi = results[static_cast<std::size_t>(4 * k + 3)];
-      SensitivityEntry e;
-      e.coefficient = model.names()[static_cast<std::size_t>(idx)];
-      e.metric = metrics[m];
-      e.coefficient_value = sign * p;
-      e.step = steps[static_cast<std::size_t>(k)];
-      e.value = base_values[m];
-      std::vector<std::string> notes;
-      if (up.ok && down.ok) {
-        const double d = (up.values[m] - down.values[m]) / (2.0 * e.step);  // internal convention
-        e.derivative = sign * d;
-        if (p == 0.0) {
-          notes.push_back("coefficient is zero: elasticity undefined (derivative with absolute step " +
-                          FormatDouble(e.step) + ")");
-        } else if (e.value == 0.0) {
-          notes.push_back("metric is zero at the base: elasticity undefined");
-        } else {
-          e.elasticity = d * p / e.value;
-        }
-      } else {
-        notes.push_back("central difference failed: " + (up.ok ? down.why : up.why));
-      }
-      if (p != 0.0) {
-        if (lo.ok) e.minus = lo.values[m];
-        else notes.push_back("-" + Format("%g", pct) + " % run failed: " + lo.why);
-        if (hi.ok) e.plus = hi.values[m];
-        else notes.push_back("+" + Format("%g", pct) + " % run failed: " + hi.why);
-      }
-      if (e.minus && e.plus && p != 0.0 && e.value != 0.0) {
-        e.secant_elasticity = (*e.plus - *e.minus) / (2.0 * f * e.value);
-        if (e.elasticity) {
-          const double scale = std::max(std::abs(*e.elasticity), std::abs(*e.secant_elasticity));
-          if (std::abs(*e.elasticity - *e.secant_elasticity) > kSecantDisagreement * scale + kNegligibleElasticity) {
-            notes.push_back("the central difference (" + Format("%.3g", *e.elasticity) + ") and the +-" +
-                            Format("%g", pct) + " % secant (" + Format("%.3g", *e.secant_elasticity) +
-                            ") disagree: the metric may not be smooth in this coefficient");
-          }
-        }
-      }
-      std::string note;
-      for (const std::string& s : notes) note += (note.empty() ? "" : "; ") + s;
-      e.note = note;
-      block.push_back(e);
+      block.push_back(MakeEntry(model, indices[static_cast<std::size_t>(k)], steps[static_cast<std::size_t>(k)],
+                                &results[static_cast<std::size_t>(4 * k)], m, metrics[m], base_values[m], f));
     }
-    // Rank by |elasticity|, entries without one last in set order.
-    std::stable_sort(block.begin(), block.end(), [](const SensitivityEntry& a, const SensitivityEntry& b) {
-      if (a.elasticity.has_value() != b.elasticity.has_value()) return a.elasticity.has_value();
-      if (!a.elasticity) return false;
-      return std::abs(*a.elasticity) > std::abs(*b.elasticity);
-    });
-    for (std::size_t r = 0; r < block.size(); ++r) {
-      if (block[r].elasticity) block[r].rank = static_cast<int>(r) + 1;
-    }
+    RankByElasticity(&block);
     out.entries.insert(out.entries.end(), block.begin(), block.end());
   }
   if (out.failed_simulations > 0) {

@@ -105,28 +105,21 @@ bool CoefficientDistribution::IsValid(const Model& model, std::string* why) cons
   return true;
 }
 
-CoefficientDistribution DistributionFromFit(const Model& model, const Ship& ship, const CoefficientSet& set,
-                                            const Json& fit, const std::string& fit_file) {
-  if (fit.type() != Json::Type::kObject) throw InputError(fit_file + ": not a FIT.json report (not an object)");
-  if (fit.Has("ship") && fit["ship"].type() == Json::Type::kString && fit["ship"].AsString() != ship.id) {
-    throw InputError(fit_file + ": the fit is for ship '" + fit["ship"].AsString() + "', not '" + ship.id + "'");
-  }
-  const std::string fit_set = Member(fit, "set", Json::Type::kString, fit_file).AsString();
-  if (fit_set != set.name) {
-    throw InputError(fit_file + ": the fit is for coefficient set '" + fit_set + "', not '" + set.name +
-                     "' (choose it with --set)");
-  }
-  const Json& coefficients = Member(fit, "coefficients", Json::Type::kArray, fit_file);
-  if (coefficients.size() == 0) throw InputError(fit_file + ": 'coefficients' is empty");
+namespace {
 
-  struct Entry {
-    std::string name;
-    int index;
-    double value;      // stored convention
-    double std_error;
-    std::size_t position;  // in the FIT.json list
-  };
-  std::vector<Entry> entries;
+// One coefficient of a FIT.json report, as listed there.
+struct FitEntry {
+  std::string name;
+  int index;
+  double value;      // stored convention
+  double std_error;
+  std::size_t position;  // in the FIT.json list
+};
+
+// The fitted coefficients of FIT.json's 'coefficients' list; each must be in the set, once, with a standard error.
+std::vector<FitEntry> ReadFitEntries(const Model& model, const Ship& ship, const CoefficientSet& set,
+                                     const Json& coefficients, const std::string& fit_file) {
+  std::vector<FitEntry> entries;
   for (std::size_t k = 0; k < coefficients.size(); ++k) {
     const std::string where = fit_file + ": coefficients[" + std::to_string(k) + "]";
     const Json& c = coefficients[k];
@@ -137,7 +130,7 @@ CoefficientDistribution DistributionFromFit(const Model& model, const Ship& ship
       throw InputError(fit_file + ": coefficient '" + name + "' is not in set '" + set.name + "' of ship '" +
                        ship.id + "'");
     }
-    for (const Entry& e : entries) {
+    for (const FitEntry& e : entries) {
       if (e.index == idx) throw InputError(fit_file + ": coefficient '" + name + "' is listed twice");
     }
     const double value = Member(c, "value", Json::Type::kNumber, where + " (" + name + ")").AsNumber();
@@ -151,21 +144,13 @@ CoefficientDistribution DistributionFromFit(const Model& model, const Ship& ship
     }
     entries.push_back({name, idx, value, se, k});
   }
+  return entries;
+}
 
-  // Correlation matrix, in the order of correlation.names.
-  const Json& correlation = Member(fit, "correlation", Json::Type::kObject, fit_file);
-  const Json& corr_names = Member(correlation, "names", Json::Type::kArray, fit_file + ": correlation");
-  const Json& matrix = Member(correlation, "matrix", Json::Type::kArray, fit_file + ": correlation");
+// For each position in correlation.names, the entry it names: every fitted coefficient exactly once.
+std::vector<std::size_t> CorrelationOrder(const Json& corr_names, const std::vector<FitEntry>& entries,
+                                          const std::string& fit_file) {
   const std::size_t n = entries.size();
-  if (matrix.size() == 0) {
-    throw InputError(fit_file + ": the correlation matrix is empty (the fit's covariance was not available); "
-                     "use --sigma instead");
-  }
-  if (corr_names.size() != n || matrix.size() != n) {
-    throw InputError(fit_file + ": correlation.names and correlation.matrix must list the " + std::to_string(n) +
-                     " fitted coefficients");
-  }
-  // position in correlation order -> entry
   std::vector<std::size_t> entry_of(n, n);
   for (std::size_t a = 0; a < n; ++a) {
     if (corr_names[a].type() != Json::Type::kString) throw InputError(fit_file + ": correlation.names must be strings");
@@ -180,6 +165,25 @@ CoefficientDistribution DistributionFromFit(const Model& model, const Ship& ship
       if (entry_of[b] == entry_of[a]) throw InputError(fit_file + ": correlation names a coefficient twice");
     }
   }
+  return entry_of;
+}
+
+// The correlation matrix of FIT.json, rearranged into entry order and checked: unit diagonal, symmetric,
+// entries in [-1, 1] (all up to kCorrelationTolerance, since the report rounds them).
+Eigen::MatrixXd ReadCorrelation(const Json& fit, const std::vector<FitEntry>& entries, const std::string& fit_file) {
+  const Json& correlation = Member(fit, "correlation", Json::Type::kObject, fit_file);
+  const Json& corr_names = Member(correlation, "names", Json::Type::kArray, fit_file + ": correlation");
+  const Json& matrix = Member(correlation, "matrix", Json::Type::kArray, fit_file + ": correlation");
+  const std::size_t n = entries.size();
+  if (matrix.size() == 0) {
+    throw InputError(fit_file + ": the correlation matrix is empty (the fit's covariance was not available); "
+                     "use --sigma instead");
+  }
+  if (corr_names.size() != n || matrix.size() != n) {
+    throw InputError(fit_file + ": correlation.names and correlation.matrix must list the " + std::to_string(n) +
+                     " fitted coefficients");
+  }
+  const std::vector<std::size_t> entry_of = CorrelationOrder(corr_names, entries, fit_file);
   Eigen::MatrixXd rho(n, n);  // in entry order
   for (std::size_t a = 0; a < n; ++a) {
     const Json& row = matrix[a];
@@ -205,6 +209,27 @@ CoefficientDistribution DistributionFromFit(const Model& model, const Ship& ship
       }
     }
   }
+  return rho;
+}
+
+}  // namespace
+
+CoefficientDistribution DistributionFromFit(const Model& model, const Ship& ship, const CoefficientSet& set,
+                                            const Json& fit, const std::string& fit_file) {
+  if (fit.type() != Json::Type::kObject) throw InputError(fit_file + ": not a FIT.json report (not an object)");
+  if (fit.Has("ship") && fit["ship"].type() == Json::Type::kString && fit["ship"].AsString() != ship.id) {
+    throw InputError(fit_file + ": the fit is for ship '" + fit["ship"].AsString() + "', not '" + ship.id + "'");
+  }
+  const std::string fit_set = Member(fit, "set", Json::Type::kString, fit_file).AsString();
+  if (fit_set != set.name) {
+    throw InputError(fit_file + ": the fit is for coefficient set '" + fit_set + "', not '" + set.name +
+                     "' (choose it with --set)");
+  }
+  const Json& coefficients = Member(fit, "coefficients", Json::Type::kArray, fit_file);
+  if (coefficients.size() == 0) throw InputError(fit_file + ": 'coefficients' is empty");
+  const std::vector<FitEntry> entries = ReadFitEntries(model, ship, set, coefficients, fit_file);
+  const std::size_t n = entries.size();
+  const Eigen::MatrixXd rho = ReadCorrelation(fit, entries, fit_file);
 
   // Internal convention, in model order.
   std::vector<std::size_t> order(n);
@@ -216,13 +241,13 @@ CoefficientDistribution DistributionFromFit(const Model& model, const Ship& ship
   d.mean.resize(static_cast<Eigen::Index>(n));
   d.covariance.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   for (std::size_t a = 0; a < n; ++a) {
-    const Entry& ea = entries[order[a]];
+    const FitEntry& ea = entries[order[a]];
     const double sa = model.ConventionSign(ea.index);
     d.indices.push_back(ea.index);
     d.names.push_back(ea.name);
     d.mean(static_cast<Eigen::Index>(a)) = sa * ea.value;
     for (std::size_t b = 0; b < n; ++b) {
-      const Entry& eb = entries[order[b]];
+      const FitEntry& eb = entries[order[b]];
       const double sb = model.ConventionSign(eb.index);
       const double r = a == b ? 1.0
                               : 0.5 * (rho(static_cast<Eigen::Index>(order[a]), static_cast<Eigen::Index>(order[b])) +
@@ -338,7 +363,7 @@ void DrawParameterSamples(const Model& model, const CoefficientDistribution& dis
 SimulationConfig UncertaintySimulationConfig() {
   SimulationConfig config;
   config.integrator.type = IntegratorType::kDormandPrince;
-  config.integrator.tolerance = 1e-6;
+  config.integrator.tolerance = kDefaultTolerance;
   config.duration = 0.0;
   config.sample = 1.0;
   config.extra_channels = false;

@@ -163,6 +163,121 @@ bool TurningOptions::IsValid(std::string* why) const {
   return frame.IsValid(why);
 }
 
+namespace {
+
+// t90, t180 and the advance, transfer and tactical diameter at them; the maximum advance and transfer up to
+// max_search_end_deg of heading change (or the end of the record).
+void MeasureCrossings(const ManoeuvreTrack& track, int s, double t_e, const TurningOptions& options,
+                      TurningCharacteristics* out) {
+  const PiecewiseSignal& g = track.heading_change();
+  const double t_end = track.end_time();
+  const double g_end_deg = RadToDeg(g.values().back());
+
+  // Heading crossings.
+  const std::optional<double> t90 = g.FindUpCrossing(DegToRad(90.0), t_e);
+  const std::optional<double> t180 = t90 ? g.FindUpCrossing(DegToRad(180.0), *t90) : std::nullopt;
+  if (t90) out->t90 = *t90 - t_e;
+  if (t180) out->t180 = *t180 - t_e;
+  if (!t90)
+    out->notes.push_back("90 deg heading change not reached (record ends at " + FormatNumber(g_end_deg) +
+                         " deg)");
+  if (t90 && !t180) {
+    out->notes.push_back("180 deg heading change not reached (record ends at " + FormatNumber(g_end_deg) +
+                         " deg)");
+  }
+
+  // Positions at the crossings, and the maxima.
+  if (!track.HasPosition()) return;
+  const PiecewiseSignal& xi = track.xi();
+  const PiecewiseSignal& eta = track.eta();
+  if (t90) {
+    out->advance = xi.Value(*t90);
+    out->transfer = s * eta.Value(*t90);
+  }
+  if (t180) out->tactical_diameter = s * eta.Value(*t180);
+  const std::optional<double> t_search = g.FindUpCrossing(DegToRad(options.max_search_end_deg), t_e);
+  const double search_end = t_search ? *t_search : t_end;
+  const std::optional<Extremum> max_xi = xi.FindMaximum(t_e, search_end);
+  const std::optional<Extremum> max_eta = eta.Scaled(s).FindMaximum(t_e, search_end);
+  if (max_xi) out->max_advance = max_xi->value;
+  if (max_eta) out->max_transfer = max_eta->value;
+  if (!max_xi) out->notes.push_back("maximum advance not reached: xi still grows at the end of the record");
+  if (!max_eta)
+    out->notes.push_back("maximum transfer not reached: s*eta still grows at the end of the record");
+}
+
+// r_s over the steady window [wa, wb]: the time mean of r, or the heading change over the window (the same thing
+// when r = psi'). With r recorded, also the spread of |r| over the window, noted when the turn is not steady.
+void MeasureSteadyYawRate(const Trajectory& trajectory, const PiecewiseSignal& g, int s, double wa, double wb,
+                          const TurningOptions& options, TurningCharacteristics* out) {
+  const std::vector<double>& t = trajectory.t;
+  if (!trajectory.Has(Channel::kR)) {
+    out->steady_yaw_rate = s * (g.Value(wb) - g.Value(wa)) / (wb - wa);
+    return;
+  }
+  const std::vector<double>& r = trajectory[Channel::kR];
+  out->steady_yaw_rate = PiecewiseSignal(t, r).Mean(wa, wb);
+  // Spread of |r| over the samples in the window.
+  double r_min = std::numeric_limits<double>::infinity(), r_max = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < wa || t[k] > wb) continue;
+    r_min = std::min(r_min, std::abs(r[k]));
+    r_max = std::max(r_max, std::abs(r[k]));
+  }
+  if (r_max >= r_min && *out->steady_yaw_rate != 0.0) {
+    out->steady_yaw_rate_variation = (r_max - r_min) / std::abs(*out->steady_yaw_rate);
+    if (*out->steady_yaw_rate_variation > options.steady_yaw_rate_tolerance) {
+      out->notes.push_back("|r| varies by " + FormatNumber(100.0 * *out->steady_yaw_rate_variation) +
+                           " % over the steady window: turn not steady (current, or window too early)");
+    }
+  }
+}
+
+// The steady-turn values over a found steady window: r_s, V_s, the drift angle, the steady diameter from
+// 2 V_s / r_s and from a circle fitted to the track.
+void MeasureSteadyTurn(const Trajectory& trajectory, const ManoeuvreTrack& track, const SteadyWindow& window, int s,
+                       double t_e, bool has_uv, const TurningOptions& options, TurningCharacteristics* out) {
+  const std::vector<double>& t = trajectory.t;
+  const double wa = window.start, wb = window.end;
+  out->steady_window_start = wa - t_e;
+  out->steady_window_end = wb - t_e;
+  out->steady_window_start_heading = window.start_heading;
+  out->steady_window_end_heading = window.end_heading;
+  MeasureSteadyYawRate(trajectory, track.heading_change(), s, wa, wb, options, out);
+  // V_s: time mean of sqrt(u^2 + v^2), or the track length over the window.
+  if (has_uv) {
+    out->steady_speed = PiecewiseSignal(t, Speed(trajectory)).Mean(wa, wb);
+    std::vector<double> beta(t.size());
+    const std::vector<double>& u = trajectory[Channel::kU];
+    const std::vector<double>& v = trajectory[Channel::kV];
+    for (std::size_t k = 0; k < t.size(); ++k) beta[k] = std::atan2(-v[k], u[k]);
+    out->steady_drift = PiecewiseSignal(t, beta).Mean(wa, wb);
+  } else if (track.HasPosition()) {
+    out->steady_speed = track.PathLength(wa, wb) / (wb - wa);
+  }
+  if (out->steady_speed && *out->steady_yaw_rate != 0.0) {
+    out->steady_turning_diameter = 2.0 * *out->steady_speed / std::abs(*out->steady_yaw_rate);
+  }
+  if (out->steady_speed && out->initial_speed > 0.0)
+    out->steady_speed_ratio = *out->steady_speed / out->initial_speed;
+  if (track.HasPosition()) {
+    std::vector<double> xs, ys;
+    xs.push_back(track.xi().Value(wa));
+    ys.push_back(track.eta().Value(wa));
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (t[k] <= wa || t[k] >= wb) continue;
+      xs.push_back(track.xi().values()[k]);
+      ys.push_back(track.eta().values()[k]);
+    }
+    xs.push_back(track.xi().Value(wb));
+    ys.push_back(track.eta().Value(wb));
+    out->steady_turning_diameter_fit = FitCircleDiameter(xs, ys);
+    if (!out->steady_turning_diameter_fit) out->notes.push_back("circle fit over the steady window failed");
+  }
+}
+
+}  // namespace
+
 void ComputeTurning(const Trajectory& trajectory, const TurningInput& input, const TurningOptions& options,
                     TurningCharacteristics* result) {
   SHIPFIT_CHECK(result != nullptr);
@@ -189,117 +304,23 @@ void ComputeTurning(const Trajectory& trajectory, const TurningInput& input, con
   const ManoeuvreTrack track(trajectory, s, t_e, options.frame);
   out.frame = track.frame();
   out.notes.insert(out.notes.end(), track.notes().begin(), track.notes().end());
-  const PiecewiseSignal& g = track.heading_change();
-  const double t_end = track.end_time();
-  const double g_end_deg = RadToDeg(g.values().back());
-
-  // Heading crossings.
-  const std::optional<double> t90 = g.FindUpCrossing(DegToRad(90.0), t_e);
-  const std::optional<double> t180 = t90 ? g.FindUpCrossing(DegToRad(180.0), *t90) : std::nullopt;
-  if (t90) out.t90 = *t90 - t_e;
-  if (t180) out.t180 = *t180 - t_e;
-  if (!t90)
-    out.notes.push_back("90 deg heading change not reached (record ends at " + FormatNumber(g_end_deg) +
-                        " deg)");
-  if (t90 && !t180) {
-    out.notes.push_back("180 deg heading change not reached (record ends at " + FormatNumber(g_end_deg) +
-                        " deg)");
-  }
-
-  // Positions at the crossings, and the maxima.
-  if (track.HasPosition()) {
-    const PiecewiseSignal& xi = track.xi();
-    const PiecewiseSignal& eta = track.eta();
-    if (t90) {
-      out.advance = xi.Value(*t90);
-      out.transfer = s * eta.Value(*t90);
-    }
-    if (t180) out.tactical_diameter = s * eta.Value(*t180);
-    const std::optional<double> t_search = g.FindUpCrossing(DegToRad(options.max_search_end_deg), t_e);
-    const double search_end = t_search ? *t_search : t_end;
-    const std::optional<Extremum> max_xi = xi.FindMaximum(t_e, search_end);
-    const std::optional<Extremum> max_eta = eta.Scaled(s).FindMaximum(t_e, search_end);
-    if (max_xi) out.max_advance = max_xi->value;
-    if (max_eta) out.max_transfer = max_eta->value;
-    if (!max_xi) out.notes.push_back("maximum advance not reached: xi still grows at the end of the record");
-    if (!max_eta)
-      out.notes.push_back("maximum transfer not reached: s*eta still grows at the end of the record");
-  }
+  MeasureCrossings(track, s, t_e, options, &out);
 
   // Steady window.
-  const SteadyWindow window = FindSteadyWindow(g, t_e, options, &out.notes);
+  const SteadyWindow window = FindSteadyWindow(track.heading_change(), t_e, options, &out.notes);
   out.steady_window_fallback = window.fallback;
 
   const bool has_uv = trajectory.Has(Channel::kU) && trajectory.Has(Channel::kV);
-  const std::vector<double>& t = trajectory.t;
   // V_0: at the execute, or the mean over the approach window psi0 was taken from.
   if (has_uv) {
-    const PiecewiseSignal speed(t, Speed(trajectory));
+    const PiecewiseSignal speed(trajectory.t, Speed(trajectory));
     const double used = out.frame.approach_window_used;
     out.initial_speed = used > 0.0 ? speed.Mean(t_e - used, t_e) : speed.Value(t_e);
   } else {
     out.initial_speed = input.approach_speed;
     out.notes.push_back("no u, v channels: V_0 is the approach speed argument, drift angle not available");
   }
-
-  if (window.found) {
-    const double wa = window.start, wb = window.end;
-    out.steady_window_start = wa - t_e;
-    out.steady_window_end = wb - t_e;
-    out.steady_window_start_heading = window.start_heading;
-    out.steady_window_end_heading = window.end_heading;
-    // r_s: time mean of r, or the heading change over the window (the same thing when r = psi').
-    if (trajectory.Has(Channel::kR)) {
-      const std::vector<double>& r = trajectory[Channel::kR];
-      out.steady_yaw_rate = PiecewiseSignal(t, r).Mean(wa, wb);
-      // Spread of |r| over the samples in the window.
-      double r_min = std::numeric_limits<double>::infinity(), r_max = 0.0;
-      for (std::size_t k = 0; k < t.size(); ++k) {
-        if (t[k] < wa || t[k] > wb) continue;
-        r_min = std::min(r_min, std::abs(r[k]));
-        r_max = std::max(r_max, std::abs(r[k]));
-      }
-      if (r_max >= r_min && *out.steady_yaw_rate != 0.0) {
-        out.steady_yaw_rate_variation = (r_max - r_min) / std::abs(*out.steady_yaw_rate);
-        if (*out.steady_yaw_rate_variation > options.steady_yaw_rate_tolerance) {
-          out.notes.push_back("|r| varies by " + FormatNumber(100.0 * *out.steady_yaw_rate_variation) +
-                              " % over the steady window: turn not steady (current, or window too early)");
-        }
-      }
-    } else {
-      out.steady_yaw_rate = s * (g.Value(wb) - g.Value(wa)) / (wb - wa);
-    }
-    // V_s: time mean of sqrt(u^2 + v^2), or the track length over the window.
-    if (has_uv) {
-      out.steady_speed = PiecewiseSignal(t, Speed(trajectory)).Mean(wa, wb);
-      std::vector<double> beta(t.size());
-      const std::vector<double>& u = trajectory[Channel::kU];
-      const std::vector<double>& v = trajectory[Channel::kV];
-      for (std::size_t k = 0; k < t.size(); ++k) beta[k] = std::atan2(-v[k], u[k]);
-      out.steady_drift = PiecewiseSignal(t, beta).Mean(wa, wb);
-    } else if (track.HasPosition()) {
-      out.steady_speed = track.PathLength(wa, wb) / (wb - wa);
-    }
-    if (out.steady_speed && *out.steady_yaw_rate != 0.0) {
-      out.steady_turning_diameter = 2.0 * *out.steady_speed / std::abs(*out.steady_yaw_rate);
-    }
-    if (out.steady_speed && out.initial_speed > 0.0)
-      out.steady_speed_ratio = *out.steady_speed / out.initial_speed;
-    if (track.HasPosition()) {
-      std::vector<double> xs, ys;
-      xs.push_back(track.xi().Value(wa));
-      ys.push_back(track.eta().Value(wa));
-      for (std::size_t k = 0; k < t.size(); ++k) {
-        if (t[k] <= wa || t[k] >= wb) continue;
-        xs.push_back(track.xi().values()[k]);
-        ys.push_back(track.eta().values()[k]);
-      }
-      xs.push_back(track.xi().Value(wb));
-      ys.push_back(track.eta().Value(wb));
-      out.steady_turning_diameter_fit = FitCircleDiameter(xs, ys);
-      if (!out.steady_turning_diameter_fit) out.notes.push_back("circle fit over the steady window failed");
-    }
-  }
+  if (window.found) MeasureSteadyTurn(trajectory, track, window, s, t_e, has_uv, options, &out);
 
   out.imo.push_back(CheckImoAdvance(out.advance, input.length));
   out.imo.push_back(CheckImoTacticalDiameter(out.tactical_diameter, input.length));

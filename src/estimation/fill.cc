@@ -331,16 +331,8 @@ CoefficientSet* Apply(const std::vector<Planned>& plan, const CoefficientSet& fr
 
 // ---- method clarke1983 ------------------------------------------------------------------------
 
-void FillClarke(const FillOptions& options, Ship* ship, FillSummary* summary) {
-  const std::string method = MethodName(FillMethod::kClarke1983);
-  const Particulars particulars(*ship, method);
-  const double length = particulars.Length();
-
-  // The target set: an existing one, or the description of the one to create.
-  const int existing_index = TargetIndex(options, *ship);
-  const CoefficientSet* existing = existing_index >= 0 ? &ship->sets[static_cast<std::size_t>(existing_index)] : nullptr;
-  std::string set_name = options.set_name;
-  if (set_name.empty()) set_name = existing != nullptr ? existing->name : kDefaultEstimatedSetName;
+// The linear set method clarke1983 creates when the ship has none to fill.
+CoefficientSet FreshClarkeSet(const std::string& set_name, const std::string& method, const std::string& lift_name) {
   CoefficientSet fresh;
   fresh.name = set_name;
   fresh.model = ModelKind::kLinear;
@@ -350,7 +342,6 @@ void FillClarke(const FillOptions& options, Ship* ship, FillSummary* summary) {
   // would add m' v' r' to X' with no surge damping to balance it: the ship would stop in a turn.)
   fresh.rigid_body = RigidBodyTerms::kFolded;
   fresh.rudder_sign = RudderSign::kStarboard;
-  const std::string lift_name = options.lift_slope == LiftSlopeFormula::kHelmbold ? "Helmbold" : "Prandtl";
   fresh.citation = "Estimated by shipfit fill --method " + method +
                    " from the ship's particulars: linear hull derivatives from Clarke, D., Gedling, P. and Hine, G. "
                    "(1983), The application of manoeuvring criteria in hull design using linear theory, Trans. RINA "
@@ -358,6 +349,137 @@ void FillClarke(const FillOptions& options, Ship* ship, FillSummary* summary) {
                    lift_name +
                    " lift-slope estimate with the rudder inflow speed equal to the ship's speed. Rigid-body terms folded "
                    "into Y'r and N'r (rigid_body folded). See docs/filling.md.";
+  return fresh;
+}
+
+// m' for the other estimates: the particular, else the value being filled, else from V.
+double MassPrimeFor(const Particulars& particulars, const std::optional<double>& m_prime_written,
+                    const std::string& purpose) {
+  return m_prime_written ? *m_prime_written : particulars.MassPrime(purpose);
+}
+
+// Plans m' and Iz' when they are to be filled; returns m' as it will be written, when it is filled.
+std::optional<double> PlanClarkeMass(const Particulars& particulars, const std::vector<std::string>& to_fill,
+                                     const FillOptions& options, const std::string& method,
+                                     std::vector<Planned>* plan) {
+  const double length = particulars.Length();
+  std::optional<double> m_prime_written;
+  if (Contains(to_fill, "m_prime")) {
+    const double volume = particulars.Volume("m_prime");
+    const double l3 = length * length * length;
+    plan->push_back({"m_prime", true, 2.0 * volume / l3, method,
+                     "m' = 2 V / L^3, V = " + Format(volume) + " m^3"});
+    m_prime_written = Rounded(plan->back().value).value;
+  }
+  if (Contains(to_fill, "Iz_prime")) {
+    const double m_prime = MassPrimeFor(particulars, m_prime_written, "Iz_prime");
+    const std::optional<double> k_zz = particulars.Optional("k_zz", "Iz_prime");
+    const double k_over_l = k_zz ? *k_zz / length : options.default_gyration_ratio;
+    const std::string k_note = k_zz ? "k_zz = " + Format(*k_zz) + " m"
+                                    : "k_zz = " + Format(options.default_gyration_ratio) + " L (default)";
+    plan->push_back({"Iz_prime", true, m_prime * k_over_l * k_over_l, method, "Iz' = m' (k_zz/L)^2, " + k_note});
+  }
+  return m_prime_written;
+}
+
+// Plans Clarke's linear hull derivatives that are to be filled; in a folded set Y'r and N'r take the rigid-body
+// terms m' and m' xG' off, since the model adds them back.
+void PlanClarkeHull(const Particulars& particulars, const std::vector<std::string>& to_fill,
+                    const std::string& set_name, bool folded, const std::optional<double>& m_prime_written,
+                    std::vector<Planned>* plan) {
+  auto filling = [&](const std::string& name) { return Contains(to_fill, name); };
+  std::vector<std::string> hull_to_fill;
+  for (const std::string& name : HullNames()) {
+    if (filling(name)) hull_to_fill.push_back(name);
+  }
+  if (hull_to_fill.empty()) return;
+  const std::string purpose = JoinList(hull_to_fill);
+  std::string hull_note;
+  const HullForm hull = particulars.Hull(purpose, &hull_note);
+  const LinearHullDerivatives d = Clarke1983Derivatives(hull);
+  auto add = [&](const std::string& name, double value, std::string note) {
+    if (!filling(name)) return;
+    if (!hull_note.empty()) note += (note.empty() ? "" : "; ") + hull_note;
+    plan->push_back({name, false, value, kClarkeSource, note});
+  };
+  add("Yvdot", d.yvdot, "");
+  add("Yrdot", d.yrdot, "");
+  add("Nvdot", d.nvdot, "");
+  add("Nrdot", d.nrdot, "");
+  add("Yv", d.yv, "");
+  if (folded && filling("Yr")) {
+    const double m_prime =
+        MassPrimeFor(particulars, m_prime_written, "the rigid-body part of Yr in folded set '" + set_name + "'");
+    add("Yr", d.yr - m_prime, "Y'r - m' (folded set), Y'r = " + Format(d.yr) + ", m' = " + Format(m_prime));
+  } else {
+    add("Yr", d.yr, "");
+  }
+  add("Nv", d.nv, "");
+  if (folded && filling("Nr")) {
+    const std::string purpose_nr = "the rigid-body part of Nr in folded set '" + set_name + "'";
+    const double m_prime = MassPrimeFor(particulars, m_prime_written, purpose_nr);
+    const double xg_prime = particulars.XgPrime(purpose_nr);
+    add("Nr", d.nr - m_prime * xg_prime,
+        "N'r - m' xG' (folded set), N'r = " + Format(d.nr) + ", m' = " + Format(m_prime) + ", xG' = " +
+            Format(xg_prime));
+  } else {
+    add("Nr", d.nr, "");
+  }
+}
+
+// Plans Y'delta and N'delta from the rudder lift slope when they are to be filled.
+void PlanClarkeRudder(const Particulars& particulars, const Ship& ship, const std::vector<std::string>& to_fill,
+                      const FillOptions& options, const std::string& lift_name, double rudder_sign,
+                      std::vector<Planned>* plan) {
+  const bool yd = Contains(to_fill, "Yd"), nd = Contains(to_fill, "Nd");
+  if (!yd && !nd) return;
+  const double length = particulars.Length();
+  const std::string purpose = yd && nd ? "Yd, Nd" : (yd ? "Yd" : "Nd");
+  const double area = particulars.Required("rudder_area", purpose);
+  const double span = particulars.Required("rudder_span", purpose);
+  const std::optional<double> x_rudder_given = ship.Get("x_rudder");
+  const double x_rudder = x_rudder_given ? *x_rudder_given : -0.5 * length;
+  const double aspect_ratio = span * span / area;
+  const RudderDerivatives d =
+      EstimateRudderDerivatives(length, area, aspect_ratio, x_rudder, options.lift_slope);
+  const std::string source = "rudder lift-slope estimate (" + lift_name + ")";
+  std::string note = "A_R = " + Format(area) + " m^2, Lambda = " + Format(aspect_ratio) + ", C_L_alpha = " +
+                     Format(RudderLiftSlope(aspect_ratio, options.lift_slope)) + "/rad, x_R = " + Format(x_rudder) +
+                     " m" + (x_rudder_given ? "" : " (default -L/2)");
+  if (rudder_sign < 0) note += "; sign flipped for the port-positive set";
+  if (yd) plan->push_back({"Yd", false, rudder_sign * d.yd, source, note});
+  if (nd) plan->push_back({"Nd", false, rudder_sign * d.nd, source, note});
+}
+
+// What a simulation of the linear model would still miss after the fill.
+void ClarkeStillMissing(const CoefficientSet* after, const Ship& ship, FillSummary* summary) {
+  for (const std::string& name : LinearModelNames()) {
+    if (after == nullptr || FindTerm(*after, name) == nullptr) summary->still_missing.push_back(name);
+  }
+  auto has_any = [&](std::initializer_list<const char*> names) {
+    for (const char* n : names) {
+      if (ship.FindParticular(n) != nullptr) return true;
+    }
+    return false;
+  };
+  if (!has_any({"m_prime", "displacement"})) summary->still_missing.push_back("m_prime");
+  if (!has_any({"xG_prime", "xG"})) summary->still_missing.push_back("xG_prime");
+  if (!has_any({"Iz_prime", "k_zz"})) summary->still_missing.push_back("Iz_prime");
+  if (!has_any({"rudder_max_deg"})) summary->still_missing.push_back("rudder_max_deg");
+  if (!has_any({"rudder_rate_max_degps"})) summary->still_missing.push_back("rudder_rate_max_degps");
+}
+
+void FillClarke(const FillOptions& options, Ship* ship, FillSummary* summary) {
+  const std::string method = MethodName(FillMethod::kClarke1983);
+  const Particulars particulars(*ship, method);
+
+  // The target set: an existing one, or the description of the one to create.
+  const int existing_index = TargetIndex(options, *ship);
+  const CoefficientSet* existing = existing_index >= 0 ? &ship->sets[static_cast<std::size_t>(existing_index)] : nullptr;
+  std::string set_name = options.set_name;
+  if (set_name.empty()) set_name = existing != nullptr ? existing->name : kDefaultEstimatedSetName;
+  const std::string lift_name = options.lift_slope == LiftSlopeFormula::kHelmbold ? "Helmbold" : "Prandtl";
+  const CoefficientSet fresh = FreshClarkeSet(set_name, method, lift_name);
   const CoefficientSet& target = existing != nullptr ? *existing : fresh;
   const bool folded = target.rigid_body == RigidBodyTerms::kFolded;
   const double rudder_sign = target.rudder_sign == RudderSign::kPort ? -1.0 : 1.0;
@@ -367,104 +489,16 @@ void FillClarke(const FillOptions& options, Ship* ship, FillSummary* summary) {
   coefficient_names.insert(coefficient_names.end(), RudderNames().begin(), RudderNames().end());
   std::vector<std::string> to_fill;
   Classify(ParticularNames(), coefficient_names, target, *ship, options, summary, &to_fill);
-  auto filling = [&](const std::string& name) { return Contains(to_fill, name); };
 
   // Compute everything before touching the ship, so that an error leaves it as it was.
   std::vector<Planned> plan;
-  std::optional<double> m_prime_written;  // m' as it will be written, when it is filled
-  if (filling("m_prime")) {
-    const double volume = particulars.Volume("m_prime");
-    const double l3 = length * length * length;
-    plan.push_back({"m_prime", true, 2.0 * volume / l3, method,
-                    "m' = 2 V / L^3, V = " + Format(volume) + " m^3"});
-    m_prime_written = Rounded(plan.back().value).value;
-  }
-  // m' for the other estimates: the particular, else the value being filled, else from V.
-  auto mass_prime = [&](const std::string& purpose) {
-    return m_prime_written ? *m_prime_written : particulars.MassPrime(purpose);
-  };
-  if (filling("Iz_prime")) {
-    const double m_prime = mass_prime("Iz_prime");
-    const std::optional<double> k_zz = particulars.Optional("k_zz", "Iz_prime");
-    const double k_over_l = k_zz ? *k_zz / length : options.default_gyration_ratio;
-    const std::string k_note = k_zz ? "k_zz = " + Format(*k_zz) + " m"
-                                    : "k_zz = " + Format(options.default_gyration_ratio) + " L (default)";
-    plan.push_back({"Iz_prime", true, m_prime * k_over_l * k_over_l, method, "Iz' = m' (k_zz/L)^2, " + k_note});
-  }
-  std::vector<std::string> hull_to_fill;
-  for (const std::string& name : HullNames()) {
-    if (filling(name)) hull_to_fill.push_back(name);
-  }
-  if (!hull_to_fill.empty()) {
-    const std::string purpose = JoinList(hull_to_fill);
-    std::string hull_note;
-    const HullForm hull = particulars.Hull(purpose, &hull_note);
-    const LinearHullDerivatives d = Clarke1983Derivatives(hull);
-    auto add = [&](const std::string& name, double value, std::string note) {
-      if (!filling(name)) return;
-      if (!hull_note.empty()) note += (note.empty() ? "" : "; ") + hull_note;
-      plan.push_back({name, false, value, kClarkeSource, note});
-    };
-    add("Yvdot", d.yvdot, "");
-    add("Yrdot", d.yrdot, "");
-    add("Nvdot", d.nvdot, "");
-    add("Nrdot", d.nrdot, "");
-    add("Yv", d.yv, "");
-    if (folded && filling("Yr")) {
-      const double m_prime = mass_prime("the rigid-body part of Yr in folded set '" + set_name + "'");
-      add("Yr", d.yr - m_prime, "Y'r - m' (folded set), Y'r = " + Format(d.yr) + ", m' = " + Format(m_prime));
-    } else {
-      add("Yr", d.yr, "");
-    }
-    add("Nv", d.nv, "");
-    if (folded && filling("Nr")) {
-      const std::string purpose_nr = "the rigid-body part of Nr in folded set '" + set_name + "'";
-      const double m_prime = mass_prime(purpose_nr);
-      const double xg_prime = particulars.XgPrime(purpose_nr);
-      add("Nr", d.nr - m_prime * xg_prime,
-          "N'r - m' xG' (folded set), N'r = " + Format(d.nr) + ", m' = " + Format(m_prime) + ", xG' = " +
-              Format(xg_prime));
-    } else {
-      add("Nr", d.nr, "");
-    }
-  }
-  if (filling("Yd") || filling("Nd")) {
-    const std::string purpose = filling("Yd") && filling("Nd") ? "Yd, Nd" : (filling("Yd") ? "Yd" : "Nd");
-    const double area = particulars.Required("rudder_area", purpose);
-    const double span = particulars.Required("rudder_span", purpose);
-    const std::optional<double> x_rudder_given = ship->Get("x_rudder");
-    const double x_rudder = x_rudder_given ? *x_rudder_given : -0.5 * length;
-    const double aspect_ratio = span * span / area;
-    const RudderDerivatives d =
-        EstimateRudderDerivatives(length, area, aspect_ratio, x_rudder, options.lift_slope);
-    const std::string source = "rudder lift-slope estimate (" + lift_name + ")";
-    std::string note = "A_R = " + Format(area) + " m^2, Lambda = " + Format(aspect_ratio) + ", C_L_alpha = " +
-                       Format(RudderLiftSlope(aspect_ratio, options.lift_slope)) + "/rad, x_R = " + Format(x_rudder) +
-                       " m" + (x_rudder_given ? "" : " (default -L/2)");
-    if (rudder_sign < 0) note += "; sign flipped for the port-positive set";
-    if (filling("Yd")) plan.push_back({"Yd", false, rudder_sign * d.yd, source, note});
-    if (filling("Nd")) plan.push_back({"Nd", false, rudder_sign * d.nd, source, note});
-  }
+  const std::optional<double> m_prime_written = PlanClarkeMass(particulars, to_fill, options, method, &plan);
+  PlanClarkeHull(particulars, to_fill, set_name, folded, m_prime_written, &plan);
+  PlanClarkeRudder(particulars, *ship, to_fill, options, lift_name, rudder_sign, &plan);
   PlanWind(particulars, to_fill, &plan);
 
   CoefficientSet* set = Apply(plan, fresh, existing_index, method, ship, summary);
-
-  // What a simulation would still miss.
-  const CoefficientSet* after = set != nullptr ? set : existing;
-  for (const std::string& name : LinearModelNames()) {
-    if (after == nullptr || FindTerm(*after, name) == nullptr) summary->still_missing.push_back(name);
-  }
-  auto has_any = [&](std::initializer_list<const char*> names) {
-    for (const char* n : names) {
-      if (ship->FindParticular(n) != nullptr) return true;
-    }
-    return false;
-  };
-  if (!has_any({"m_prime", "displacement"})) summary->still_missing.push_back("m_prime");
-  if (!has_any({"xG_prime", "xG"})) summary->still_missing.push_back("xG_prime");
-  if (!has_any({"Iz_prime", "k_zz"})) summary->still_missing.push_back("Iz_prime");
-  if (!has_any({"rudder_max_deg"})) summary->still_missing.push_back("rudder_max_deg");
-  if (!has_any({"rudder_rate_max_degps"})) summary->still_missing.push_back("rudder_rate_max_degps");
+  ClarkeStillMissing(set != nullptr ? set : existing, *ship, summary);
 }
 
 // ---- method mmg -------------------------------------------------------------------------------
@@ -486,37 +520,16 @@ std::vector<std::string> MmgNeeds(const std::string& name) {
   return {};  // tR, xH, xR, xP, lR: constants
 }
 
-void FillMmg(const FillOptions& options, Ship* ship, FillSummary* summary) {
-  const std::string method = MethodName(FillMethod::kMmg);
-  const Particulars particulars(*ship, method);
-  const double length = particulars.Length();
+bool ContainsAny(const std::vector<std::string>& names, std::initializer_list<const char*> candidates) {
+  for (const char* n : candidates) {
+    if (Contains(names, n)) return true;
+  }
+  return false;
+}
 
-  const int existing_index = TargetIndex(options, *ship);
-  const CoefficientSet* existing = existing_index >= 0 ? &ship->sets[static_cast<std::size_t>(existing_index)] : nullptr;
-  std::string set_name = options.set_name;
-  if (set_name.empty()) set_name = existing != nullptr ? existing->name : kDefaultMmgSetName;
-  CoefficientSet fresh;
-  fresh.name = set_name;
-  fresh.model = ModelKind::kMmg;
-  fresh.rudder_sign = RudderSign::kStarboard;
-  fresh.citation =
-      "Estimated by shipfit fill --method mmg from the ship's particulars (docs/filling.md, \"MMG sets\"): linear hull "
-      "derivatives of Kijima et al. (1990), non-linear hull terms, added masses of Zhou et al. (1983), R0 from the "
-      "ITTC-1957 line and Holtrop's form factor, interaction factors from published regressions and typical values, "
-      "K_T(J) from the Wageningen B-series, f_alpha of Fujii; each coefficient's source names its formula.";
-  const CoefficientSet& target = existing != nullptr ? *existing : fresh;
-
-  std::vector<std::string> to_fill;
-  Classify(MmgParticularNames(), MmgNames(), target, *ship, options, summary, &to_fill);
-  auto filling = [&](const std::string& name) { return Contains(to_fill, name); };
-  auto filling_any = [&](std::initializer_list<const char*> names) {
-    for (const char* n : names) {
-      if (filling(n)) return true;
-    }
-    return false;
-  };
-
-  // Every particular the requested estimates need, checked before anything is computed.
+// Checks every particular the requested MMG estimates need before anything is computed, so that the error names
+// the particular and all the estimates that need it.
+void CheckMmgParticulars(const Particulars& particulars, const std::vector<std::string>& to_fill) {
   const char* const keys[] = {"B", "T", "CB", "D_P", "rudder", "A_T", "A_L"};
   std::vector<std::pair<std::string, std::vector<std::string>>> needed;
   for (const char* key : keys) {
@@ -527,7 +540,6 @@ void FillMmg(const FillOptions& options, Ship* ship, FillSummary* summary) {
     }
     if (!purposes.empty()) needed.push_back({key, purposes});
   }
-  std::string cb_note;
   for (const auto& [key, purposes] : needed) {
     const std::string purpose = JoinList(purposes);
     if (key == "CB") {
@@ -547,37 +559,48 @@ void FillMmg(const FillOptions& options, Ship* ship, FillSummary* summary) {
       particulars.Required(key, purpose);
     }
   }
+}
 
-  // The particulars of the regressions. B, T and C_B stand in with placeholders when no requested
-  // estimate needs them (those outputs are then not used).
+// The particulars of the MMG regressions, and what the later steps need to know about how they were obtained.
+struct MmgInputs {
   MmgParticulars p;
+  std::optional<double> volume;  // the displacement, when given
+  bool hull_given = false;       // B, T and C_B are the ship's (not placeholders): validity warnings apply
+  std::string cb_note;           // how C_B was derived, when it was not given
+};
+
+// B, T and C_B stand in with placeholders when no requested estimate needs them (those outputs are then not used).
+MmgInputs ReadMmgParticulars(const Particulars& particulars, const Ship& ship) {
+  const double length = particulars.Length();
+  MmgInputs in;
+  MmgParticulars& p = in.p;
   p.L = length;
   const std::optional<double> b = particulars.Optional("B", "the MMG estimates");
   const std::optional<double> t = particulars.Optional("T", "the MMG estimates");
   const std::optional<double> cb = particulars.Optional("CB", "the MMG estimates");
-  const std::optional<double> volume = particulars.Optional("displacement", "the MMG estimates");
+  in.volume = particulars.Optional("displacement", "the MMG estimates");
   p.B = b.value_or(0.15 * length);
   p.T = t.value_or(0.05 * length);
-  bool hull_given = b && t;
+  in.hull_given = b && t;
   if (cb) {
     p.C_B = *cb;
-  } else if (volume && b && t) {
-    p.C_B = *volume / (length * *b * *t);
-    cb_note = "C_B = V/(L B d) = " + Format(p.C_B);
+  } else if (in.volume && b && t) {
+    p.C_B = *in.volume / (length * *b * *t);
+    in.cb_note = "C_B = V/(L B d) = " + Format(p.C_B);
   } else {
     p.C_B = 0.7;
-    hull_given = false;
+    in.hull_given = false;
   }
-  if (const auto trim = ship->Get("trim"); trim && t) {
+  if (const auto trim = ship.Get("trim"); trim && t) {
     if (!(std::abs(*trim) < 2.0 * *t)) {
-      throw InputError("ship '" + ship->id + "': particular trim = " + Format(*trim) +
+      throw InputError("ship '" + ship.id + "': particular trim = " + Format(*trim) +
                        " m must be less than 2 T in size");
     }
     p.trim = *trim;
   }
-  if (auto xg = ship->Get("xG")) {
+  if (auto xg = ship.Get("xG")) {
     p.x_G = *xg;
-  } else if (auto xgp = ship->Get("xG_prime")) {
+  } else if (auto xgp = ship.Get("xG_prime")) {
     p.x_G = *xgp * length;
   }
   p.D_P = particulars.Optional("D_P", "the MMG estimates");
@@ -585,7 +608,7 @@ void FillMmg(const FillOptions& options, Ship* ship, FillSummary* summary) {
   p.AE_A0 = particulars.Optional("AE_A0", "k0, k1, k2");
   if (const auto z = particulars.Optional("blades", "k0, k1, k2")) {
     if (!(*z >= 2 && *z <= 7 && std::floor(*z) == *z)) {
-      throw InputError("ship '" + ship->id + "': particular blades = " + Format(*z) +
+      throw InputError("ship '" + ship.id + "': particular blades = " + Format(*z) +
                        " must be a whole number 2..7 (the Wageningen B-series)");
     }
     p.blades = static_cast<int>(*z);
@@ -596,61 +619,80 @@ void FillMmg(const FillOptions& options, Ship* ship, FillSummary* summary) {
   p.A_T = particulars.Optional("A_T", "wind_cx, wind_cy, wind_cn");
   p.A_L = particulars.Optional("A_L", "wind_cx, wind_cy, wind_cn");
   std::string why;
-  if (!p.IsValid(&why)) throw InputError("ship '" + ship->id + "': " + why + " (method mmg)");
+  if (!p.IsValid(&why)) throw InputError("ship '" + ship.id + "': " + why + " (method mmg)");
+  return in;
+}
 
-  // The estimates, by group.
+// K_T(J) of the Wageningen B-series, with a typical propeller for what is not given (and a note saying so).
+std::vector<EstimatedValue> EstimateMmgPropeller(const MmgParticulars& p, const Ship& ship, FillSummary* summary) {
+  std::string assumed;
+  auto assume = [&](const std::string& what) { assumed += (assumed.empty() ? "" : ", ") + what; };
+  const double p_d = p.P_D.value_or(kTypicalPitchRatio);
+  const double ae_a0 = p.AE_A0.value_or(kTypicalBladeAreaRatio);
+  if (!p.P_D) assume("P_D = " + Format(kTypicalPitchRatio));
+  if (!p.AE_A0) assume("AE_A0 = " + Format(kTypicalBladeAreaRatio));
+  if (!ship.FindParticular("blades")) assume("blades = " + std::to_string(kTypicalBlades));
+  const int blades = ship.FindParticular("blades") ? p.blades : kTypicalBlades;
+  std::vector<EstimatedValue> kt = EstimatePropellerKT(*p.D_P, p_d, ae_a0, blades);
+  if (!assumed.empty()) {
+    const std::string note = "typical propeller assumed (not given: " + assumed + ")";
+    for (EstimatedValue& e : kt) e.source += "; " + note;
+    summary->notes.push_back("k0, k1, k2: " + note +
+                             "; give P_D, AE_A0 and blades for the ship's own propeller (docs/filling.md)");
+  }
+  return kt;
+}
+
+// The estimates, by group; only the groups something to fill is in are computed. *hull gets the hull group
+// (empty when not computed), which the completion of Y'r and X'vr needs.
+std::vector<EstimatedValue> EstimateMmg(const MmgParticulars& p, const FillOptions& options, const Ship& ship,
+                                        const std::vector<std::string>& to_fill, FillSummary* summary,
+                                        std::vector<EstimatedValue>* hull) {
   std::vector<EstimatedValue> estimates;
   auto append = [&](const std::vector<EstimatedValue>& values) {
     estimates.insert(estimates.end(), values.begin(), values.end());
   };
-  bool any_hull = filling_any({"mx", "my", "Jz"});
+  bool any_hull = ContainsAny(to_fill, {"mx", "my", "Jz"});
   for (const std::string& n : to_fill) {
     int eq = 0, pv = 0, pr = 0;
     if (ParseMmgHullName(n, &eq, &pv, &pr)) any_hull = true;
   }
-  const std::vector<EstimatedValue> hull = any_hull || filling("Yr") || filling("Xvr")
-                                               ? EstimateMmgHull(p, options.mmg_nonlinear)
-                                               : std::vector<EstimatedValue>();
-  append(hull);
-  if (filling("R0")) append(EstimateMmgResistance(p, *ship->Get("U0"), options.kinematic_viscosity));
-  if (filling_any({"tP", "wP0", "tR", "aH", "xH", "epsilon", "kappa", "gammaRneg", "gammaRpos", "lR", "xR", "xP",
-                   "falpha"})) {
+  *hull = any_hull || Contains(to_fill, "Yr") || Contains(to_fill, "Xvr") ? EstimateMmgHull(p, options.mmg_nonlinear)
+                                                                          : std::vector<EstimatedValue>();
+  append(*hull);
+  if (Contains(to_fill, "R0")) append(EstimateMmgResistance(p, *ship.Get("U0"), options.kinematic_viscosity));
+  if (ContainsAny(to_fill, {"tP", "wP0", "tR", "aH", "xH", "epsilon", "kappa", "gammaRneg", "gammaRpos", "lR", "xR",
+                            "xP", "falpha"})) {
     append(EstimateMmgInteraction(p));
   }
-  if (filling_any({"k0", "k1", "k2"})) {
-    std::string assumed;
-    auto assume = [&](const std::string& what) { assumed += (assumed.empty() ? "" : ", ") + what; };
-    const double p_d = p.P_D.value_or(kTypicalPitchRatio);
-    const double ae_a0 = p.AE_A0.value_or(kTypicalBladeAreaRatio);
-    if (!p.P_D) assume("P_D = " + Format(kTypicalPitchRatio));
-    if (!p.AE_A0) assume("AE_A0 = " + Format(kTypicalBladeAreaRatio));
-    if (!ship->FindParticular("blades")) assume("blades = " + std::to_string(kTypicalBlades));
-    const int blades = ship->FindParticular("blades") ? p.blades : kTypicalBlades;
-    std::vector<EstimatedValue> kt = EstimatePropellerKT(*p.D_P, p_d, ae_a0, blades);
-    if (!assumed.empty()) {
-      const std::string note = "typical propeller assumed (not given: " + assumed + ")";
-      for (EstimatedValue& e : kt) e.source += "; " + note;
-      summary->notes.push_back("k0, k1, k2: " + note +
-                               "; give P_D, AE_A0 and blades for the ship's own propeller (docs/filling.md)");
-    }
-    append(kt);
-  }
+  if (ContainsAny(to_fill, {"k0", "k1", "k2"})) append(EstimateMmgPropeller(p, ship, summary));
+  return estimates;
+}
 
+// The value of `name` in the target set (saying so in *which), else its hull estimate.
+double SetOrEstimate(const CoefficientSet& target, const std::vector<EstimatedValue>& hull, const std::string& name,
+                     std::string* which) {
+  if (const Coefficient* c = FindTerm(target, name)) {
+    *which = name + " of the set = " + c->quantity.text;
+    return c->value();
+  }
+  return FindEstimate(hull, name)->value;
+}
+
+// The plan of an MMG fill: the displacement and every coefficient to fill but the wind ones, with notes.
+std::vector<Planned> PlanMmg(const MmgInputs& in, const CoefficientSet& target, const std::vector<EstimatedValue>& hull,
+                             const std::vector<EstimatedValue>& estimates, const std::vector<std::string>& to_fill,
+                             const Ship& ship, const std::string& method) {
+  const MmgParticulars& p = in.p;
+  const double length = p.L;
   // Kijima's Y'r and Yoshimura & Masumoto's X'vr are regressions of the totals Y'r - (m' + m'x) and
   // X'vr - m'y; the pure values are completed with the m' of the ship's displacement and the m'x,
   // m'y the set will hold, so that the model's total is the regressed one.
   const double m_prime_regression = 2.0 * p.C_B * p.B / length;
-  const double m_prime_ship = volume ? 2.0 * *volume / (length * length * p.T) : m_prime_regression;
-  auto set_or_estimate = [&](const std::string& name, std::string* which) {
-    if (const Coefficient* c = FindTerm(target, name)) {
-      *which = name + " of the set = " + c->quantity.text;
-      return c->value();
-    }
-    return FindEstimate(hull, name)->value;
-  };
+  const double m_prime_ship = in.volume ? 2.0 * *in.volume / (length * length * p.T) : m_prime_regression;
 
   std::vector<Planned> plan;
-  if (filling("displacement")) {
+  if (Contains(to_fill, "displacement")) {
     const double v = p.C_B * length * p.B * p.T;
     plan.push_back({"displacement", true, v, method, "V = C_B L B T = " + Format(v) + " m^3"});
   }
@@ -661,11 +703,11 @@ void FillMmg(const FillOptions& options, Ship* ship, FillSummary* summary) {
     double value = e->value;
     std::string note;
     const std::vector<std::string> uses = MmgNeeds(name);
-    if (!cb_note.empty() && Contains(uses, "CB")) note = cb_note;
+    if (!in.cb_note.empty() && Contains(uses, "CB")) note = in.cb_note;
     auto add_note = [&](const std::string& text) { note += (note.empty() ? "" : "; ") + text; };
     if (name == "Yr") {
       std::string which = "m'x estimated";
-      const double mx = set_or_estimate("mx", &which);
+      const double mx = SetOrEstimate(target, hull, "mx", &which);
       const double total = e->value - (m_prime_regression + FindEstimate(hull, "mx")->value);
       value = total + m_prime_ship + mx;
       if (std::abs(value - e->value) > 1e-12) {
@@ -674,43 +716,77 @@ void FillMmg(const FillOptions& options, Ship* ship, FillSummary* summary) {
       }
     } else if (name == "Xvr") {
       std::string which = "m'y estimated";
-      const double my = set_or_estimate("my", &which);
+      const double my = SetOrEstimate(target, hull, "my", &which);
       const double total = e->value - FindEstimate(hull, "my")->value;
       value = total + my;
       if (std::abs(value - e->value) > 1e-12) add_note("X'vr = " + Format(total) + " + m'y, " + which);
     }
-    if ((name == "Yv" || name == "Yr" || name == "Nv" || name == "Nr") && !ship->FindParticular("trim")) {
+    if ((name == "Yv" || name == "Yr" || name == "Nv" || name == "Nr") && !ship.FindParticular("trim")) {
       add_note("trim not given: even keel");
     }
     plan.push_back({name, false, value, e->source, note});
   }
-  PlanWind(particulars, to_fill, &plan);
+  return plan;
+}
 
-  // Regressions used outside their range: one warning per formula that filled something.
-  if (hull_given) {
-    std::vector<std::string> filled_names;
-    for (const Planned& pl : plan) filled_names.push_back(pl.name);
-    for (const ValidityWarning& w : CheckMmgValidity(p, options.mmg_nonlinear)) {
-      const bool used = std::any_of(w.names.begin(), w.names.end(),
-                                    [&](const std::string& n) { return Contains(filled_names, n); });
-      if (used) summary->warnings.push_back(w.formula + ": " + w.message);
-    }
+// Regressions used outside their range: one warning per formula that filled something.
+void WarnMmgValidity(const MmgParticulars& p, const FillOptions& options, const std::vector<Planned>& plan,
+                     FillSummary* summary) {
+  std::vector<std::string> filled_names;
+  for (const Planned& pl : plan) filled_names.push_back(pl.name);
+  for (const ValidityWarning& w : CheckMmgValidity(p, options.mmg_nonlinear)) {
+    const bool used = std::any_of(w.names.begin(), w.names.end(),
+                                  [&](const std::string& n) { return Contains(filled_names, n); });
+    if (used) summary->warnings.push_back(w.formula + ": " + w.message);
   }
+}
 
-  CoefficientSet* set = Apply(plan, fresh, existing_index, method, ship, summary);
-
-  // What the MMG model (src/models/mmg) would still miss.
-  const CoefficientSet* after = set != nullptr ? set : existing;
+// What the MMG model (src/models/mmg) would still miss after the fill.
+void MmgStillMissing(const CoefficientSet* after, const Ship& ship, FillSummary* summary) {
   for (const std::string& name : MmgNames()) {
     if (after != nullptr && FindTerm(*after, name) != nullptr) continue;
-    if (name == "falpha" && ship->FindParticular("rudder_aspect_ratio") != nullptr) continue;
+    if (name == "falpha" && ship.FindParticular("rudder_aspect_ratio") != nullptr) continue;
     int eq = 0, pv = 0, pr = 0;
     const bool optional_hull = ParseMmgHullName(name, &eq, &pv, &pr);  // a set may drop any hull term
     if (!optional_hull) summary->still_missing.push_back(name);
   }
   for (const std::string& name : MmgModelParticulars()) {
-    if (ship->FindParticular(name) == nullptr) summary->still_missing.push_back(name);
+    if (ship.FindParticular(name) == nullptr) summary->still_missing.push_back(name);
   }
+}
+
+void FillMmg(const FillOptions& options, Ship* ship, FillSummary* summary) {
+  const std::string method = MethodName(FillMethod::kMmg);
+  const Particulars particulars(*ship, method);
+
+  const int existing_index = TargetIndex(options, *ship);
+  const CoefficientSet* existing = existing_index >= 0 ? &ship->sets[static_cast<std::size_t>(existing_index)] : nullptr;
+  std::string set_name = options.set_name;
+  if (set_name.empty()) set_name = existing != nullptr ? existing->name : kDefaultMmgSetName;
+  CoefficientSet fresh;
+  fresh.name = set_name;
+  fresh.model = ModelKind::kMmg;
+  fresh.rudder_sign = RudderSign::kStarboard;
+  fresh.citation =
+      "Estimated by shipfit fill --method mmg from the ship's particulars (docs/filling.md, \"MMG sets\"): linear hull "
+      "derivatives of Kijima et al. (1990), non-linear hull terms, added masses of Zhou et al. (1983), R0 from the "
+      "ITTC-1957 line and Holtrop's form factor, interaction factors from published regressions and typical values, "
+      "K_T(J) from the Wageningen B-series, f_alpha of Fujii; each coefficient's source names its formula.";
+  const CoefficientSet& target = existing != nullptr ? *existing : fresh;
+
+  std::vector<std::string> to_fill;
+  Classify(MmgParticularNames(), MmgNames(), target, *ship, options, summary, &to_fill);
+  CheckMmgParticulars(particulars, to_fill);
+  const MmgInputs in = ReadMmgParticulars(particulars, *ship);
+
+  std::vector<EstimatedValue> hull;
+  const std::vector<EstimatedValue> estimates = EstimateMmg(in.p, options, *ship, to_fill, summary, &hull);
+  std::vector<Planned> plan = PlanMmg(in, target, hull, estimates, to_fill, *ship, method);
+  PlanWind(particulars, to_fill, &plan);
+  if (in.hull_given) WarnMmgValidity(in.p, options, plan, summary);
+
+  CoefficientSet* set = Apply(plan, fresh, existing_index, method, ship, summary);
+  MmgStillMissing(set != nullptr ? set : existing, *ship, summary);
 }
 
 }  // namespace

@@ -31,6 +31,45 @@ void LocalQuadratic(const std::vector<double>& t, const std::vector<double>& y, 
   *slope = c(1);
 }
 
+// The body velocities u, v, r of a trial at every sample: measured, or from local quadratics of
+// positions and heading. @throws InputError when the trial cannot give them.
+void TrialVelocities(const Trial& trial, int w, std::vector<double>* u, std::vector<double>* v,
+                     std::vector<double>* r) {
+  const Trajectory& d = trial.data;
+  const int n = static_cast<int>(d.size());
+  const bool have_uv = d.Has(Channel::kU) && d.Has(Channel::kV);
+  const bool have_pos = d.Has(Channel::kX) && d.Has(Channel::kPsi);
+  if (!have_uv && !have_pos) {
+    throw InputError(trial.file + ": --start regression needs u and v, or positions and heading");
+  }
+  if (!d.Has(Channel::kR) && !d.Has(Channel::kPsi)) {
+    throw InputError(trial.file + ": --start regression needs r or the heading");
+  }
+  u->assign(static_cast<std::size_t>(n), 0.0);
+  v->assign(static_cast<std::size_t>(n), 0.0);
+  r->assign(static_cast<std::size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i) {
+    double val, slope;
+    if (d.Has(Channel::kR)) {
+      (*r)[static_cast<std::size_t>(i)] = d[Channel::kR][static_cast<std::size_t>(i)];
+    } else {
+      LocalQuadratic(d.t, d[Channel::kPsi], i, w, &val, &slope);
+      (*r)[static_cast<std::size_t>(i)] = slope;
+    }
+    if (have_uv) {
+      (*u)[static_cast<std::size_t>(i)] = d[Channel::kU][static_cast<std::size_t>(i)];
+      (*v)[static_cast<std::size_t>(i)] = d[Channel::kV][static_cast<std::size_t>(i)];
+    } else {
+      double xd, yd, psi;
+      LocalQuadratic(d.t, d[Channel::kX], i, w, &val, &xd);
+      LocalQuadratic(d.t, d[Channel::kY], i, w, &val, &yd);
+      LocalQuadratic(d.t, d[Channel::kPsi], i, w, &psi, &slope);
+      (*u)[static_cast<std::size_t>(i)] = std::cos(psi) * xd + std::sin(psi) * yd;
+      (*v)[static_cast<std::size_t>(i)] = -std::sin(psi) * xd + std::cos(psi) * yd;
+    }
+  }
+}
+
 }  // namespace
 
 void EquationErrorStart(const Model& model, const std::vector<Trial>& trials,
@@ -59,35 +98,8 @@ void EquationErrorStart(const Model& model, const std::vector<Trial>& trials,
   for (const Trial& trial : trials) {
     const Trajectory& d = trial.data;
     const int n = static_cast<int>(d.size());
-    const bool have_uv = d.Has(Channel::kU) && d.Has(Channel::kV);
-    const bool have_pos = d.Has(Channel::kX) && d.Has(Channel::kPsi);
-    if (!have_uv && !have_pos) {
-      throw InputError(trial.file + ": --start regression needs u and v, or positions and heading");
-    }
-    if (!d.Has(Channel::kR) && !d.Has(Channel::kPsi)) {
-      throw InputError(trial.file + ": --start regression needs r or the heading");
-    }
-    std::vector<double> u(n), v(n), r(n);
-    for (int i = 0; i < n; ++i) {
-      double val, slope;
-      if (d.Has(Channel::kR)) {
-        r[static_cast<std::size_t>(i)] = d[Channel::kR][static_cast<std::size_t>(i)];
-      } else {
-        LocalQuadratic(d.t, d[Channel::kPsi], i, w, &val, &slope);
-        r[static_cast<std::size_t>(i)] = slope;
-      }
-      if (have_uv) {
-        u[static_cast<std::size_t>(i)] = d[Channel::kU][static_cast<std::size_t>(i)];
-        v[static_cast<std::size_t>(i)] = d[Channel::kV][static_cast<std::size_t>(i)];
-      } else {
-        double xd, yd, psi;
-        LocalQuadratic(d.t, d[Channel::kX], i, w, &val, &xd);
-        LocalQuadratic(d.t, d[Channel::kY], i, w, &val, &yd);
-        LocalQuadratic(d.t, d[Channel::kPsi], i, w, &psi, &slope);
-        u[static_cast<std::size_t>(i)] = std::cos(psi) * xd + std::sin(psi) * yd;
-        v[static_cast<std::size_t>(i)] = -std::sin(psi) * xd + std::cos(psi) * yd;
-      }
-    }
+    std::vector<double> u, v, r;
+    TrialVelocities(trial, w, &u, &v, &r);
     // Approach speed: the surge speed at the start of the record (Abkowitz), and the inputs.
     double u0 = 0.0;
     {

@@ -89,7 +89,8 @@ struct FitSystem {
 
 // Integrates a trial from sample i0 onwards, one sample interval at a time; after each interval
 // `visit(i + 1, x)` sees the state. Returns false when the state stops being finite or leaves the
-// model's divergence limits (a diverged simulation); *failed_at is then the sample reached.
+// model's divergence limits or the record's envelope (a diverged simulation); *why then says why
+// and at which time.
 template <typename T, typename Visit>
 bool IntegrateTrial(const Model& model, const Coefficients<T>& c, const TrialSamples& s, int i0, int i1,
                     const T& approach_speed, T* x, const Visit& visit, std::string* why = nullptr) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "shipfit/core/angles.h"
@@ -70,8 +71,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // the heading-triggered logic (zigzag switches, completion events).
 class RudderProgramme {
  public:
-  RudderProgramme(const ManoeuvreSpec& spec, bool run_to_completion)
-      : spec_(spec), complete_on_event_(run_to_completion) {
+  using Source = std::function<double(double t, const Vec7& x)>;
+  RudderProgramme(const ManoeuvreSpec& spec, bool run_to_completion, const Source& source)
+      : spec_(spec), complete_on_event_(run_to_completion), source_(source) {
     side_ = spec.side;
     switch (spec.type) {
       case ManoeuvreType::kTurn:
@@ -88,8 +90,10 @@ class RudderProgramme {
     }
   }
 
-  // Commanded angle at time t [rad].
-  // Commanded angle at time t [rad], including the neutral-rudder offset.
+  // Commanded angle at time t in state x [rad]: the caller's source when given, else the schedule.
+  double Command(double t, const Vec7& x) const { return source_ ? source_(t, x) : Command(t); }
+
+  // Commanded angle of the schedule at time t [rad], including the neutral-rudder offset.
   double Command(double t) const {
     if (spec_.type == ManoeuvreType::kRudderTable) {
       return neutral_ + DegToRad(InterpolateLinear(spec_.table_t, spec_.table_delta_deg, t));
@@ -193,6 +197,7 @@ class RudderProgramme {
   enum Event { kNone, kTurnComplete, kPulloutRelease, kZigzagSwitch, kZigzagPeak };
   const ManoeuvreSpec& spec_;
   bool complete_on_event_;
+  const Source& source_;
   int side_ = 1;
   int check_side_ = 1;
   double command_ = 0.0;
@@ -249,7 +254,7 @@ struct Rhs {
     return e0 != 0.0 && kink > t + 1e-12 ? kink : std::numeric_limits<double>::infinity();
   }
   void operator()(double t, const Vec7& x, Vec7* x_dot) const {
-    const double command = programme->Command(t);
+    const double command = programme->Command(t, x);
     if (!exact_servo) {
       model->Derivative<double>(p, x, command, inputs->At(t), approach_speed, x_dot, nullptr);
       return;
@@ -332,7 +337,7 @@ class Recorder {
       ModelOutputs<double> o;
       const InputSample in = inputs_.At(t);
       model_.Accelerations<double>(p_, x[kU], x[kV], x[kR], x[kPsi], x[kDelta], in, u0_, accel, &o);
-      const double dc = std::clamp(programme_.Command(t), -model_.rudder_max(), model_.rudder_max());
+      const double dc = std::clamp(programme_.Command(t, x), -model_.rudder_max(), model_.rudder_max());
       out_->extra[0].values.push_back(RadToDeg(dc));
       out_->extra[1].values.push_back(RadToDeg(o.effective_rudder));
       out_->extra[2].values.push_back(RadToDeg(o.drift));
@@ -422,6 +427,50 @@ bool FindNeutralRudder(const Model& model, const double* p, double approach_spee
   return true;
 }
 
+namespace {
+
+// The state at the start: the given initial state, or the approach at u0 (over ground: plus the
+// current), on the neutral rudder when asked. False (status diverged, with the message) when no
+// neutral rudder angle keeps the approach straight.
+bool StartState(const Model& model, const double* p, double u0, const SimulationConfig& config, const InputSample& in0,
+                RudderProgramme* programme, SimulationStatus* status, Vec7* x0) {
+  *x0 = config.initial_state ? *config.initial_state : model.ApproachState(u0);
+  if (in0.current_speed != 0.0 && !config.initial_state) {
+    // The approach is a straight run at u0 through the water: over ground the current adds.
+    double uc = 0.0, vc = 0.0;
+    CurrentInBody(in0, 0.0, &uc, &vc);
+    (*x0)[kU] += uc;
+    (*x0)[kV] += vc;
+  }
+  if (config.neutral_rudder) {
+    double v0 = 0.0, delta0 = 0.0;
+    if (!FindNeutralRudder(model, p, u0, &v0, &delta0, in0)) {
+      status->reason = SimulationStatus::kDiverged;
+      status->message = "no neutral rudder angle within +-" + FormatDouble(RadToDeg(model.rudder_max())) +
+                        " deg keeps the approach straight";
+      return false;
+    }
+    (*x0)[kV] = v0;
+    (*x0)[kDelta] = delta0;
+    programme->SetNeutral(delta0);
+    status->neutral_rudder = delta0;
+  }
+  return true;
+}
+
+// Why the state after a step ends the run (non-finite, the model's limits, the envelope), or "".
+std::string Divergence(const Model& model, const SimulationConfig& config, const Vec7& xs, double u0,
+                       double psi_start) {
+  for (int i = 0; i < 7; ++i) {
+    if (!std::isfinite(xs[i])) return "non-finite state";
+  }
+  std::string bad = model.limits().Check(xs[kU], xs[kV], xs[kR], u0, model.length());
+  if (bad.empty() && config.envelope) bad = config.envelope->Check(xs, psi_start);
+  return bad;
+}
+
+}  // namespace
+
 SimulationStatus Simulate(const Model& model, const ManoeuvreSpec& manoeuvre, const SimulationConfig& config,
                           Trajectory* out, const std::vector<double>* parameters) {
   std::string why;
@@ -440,40 +489,22 @@ SimulationStatus Simulate(const Model& model, const ManoeuvreSpec& manoeuvre, co
   SHIPFIT_CHECK(parameters == nullptr || static_cast<int>(parameters->size()) == model.NumParameters());
 
   const bool to_completion = config.duration <= 0;
-  RudderProgramme programme(manoeuvre, to_completion);
+  RudderProgramme programme(manoeuvre, to_completion, config.rudder_command);
   programme.Start();
   const double t_cap = t0 + config.max_duration;
   double t_end = to_completion ? std::min(t_cap, programme.ScheduledEnd()) : t0 + config.duration;
 
   status.execute_times.push_back(t0);
   Rhs rhs{&model, p, u0, &programme, &inputs};
-  rhs.exact_servo = manoeuvre.type != ManoeuvreType::kRudderTable && model.rudder_lag() < 0.05;
+  // A caller's command depends on the state: not piecewise constant, so the servo ODE.
+  rhs.exact_servo = manoeuvre.type != ManoeuvreType::kRudderTable && model.rudder_lag() < 0.05 &&
+                    !config.rudder_command;
   Vec7 scale;
   const double L = model.length();
   scale << u0, u0, u0 / L, L, L, 1.0, 0.1;
   Integrator<7, Rhs> integ(config.integrator, rhs, scale);
-  ModelState<double> x0 = config.initial_state ? *config.initial_state : model.ApproachState(u0);
-  const InputSample in0 = inputs.At(t0);
-  if (in0.current_speed != 0.0 && !config.initial_state) {
-    // The approach is a straight run at u0 through the water: over ground the current adds.
-    double uc = 0.0, vc = 0.0;
-    CurrentInBody(in0, 0.0, &uc, &vc);
-    x0[kU] += uc;
-    x0[kV] += vc;
-  }
-  if (config.neutral_rudder) {
-    double v0 = 0.0, delta0 = 0.0;
-    if (!FindNeutralRudder(model, p, u0, &v0, &delta0, in0)) {
-      status.reason = SimulationStatus::kDiverged;
-      status.message = "no neutral rudder angle within +-" + FormatDouble(RadToDeg(model.rudder_max())) +
-                       " deg keeps the approach straight";
-      return status;
-    }
-    x0[kV] = v0;
-    x0[kDelta] = delta0;
-    programme.SetNeutral(delta0);
-    status.neutral_rudder = delta0;
-  }
+  Vec7 x0;
+  if (!StartState(model, p, u0, config, inputs.At(t0), &programme, &status, &x0)) return status;
   const double psi_start = x0[kPsi];
   programme.SetStartHeading(psi_start);
   rhs.Restart(t0, x0);
@@ -494,13 +525,7 @@ SimulationStatus Simulate(const Model& model, const ManoeuvreSpec& manoeuvre, co
                        " s (step size underflow or step budget spent)";
       break;
     }
-    const Vec7& xs = integ.x();
-    std::string bad;
-    for (int i = 0; i < 7 && bad.empty(); ++i) {
-      if (!std::isfinite(xs[i])) bad = "non-finite state";
-    }
-    if (bad.empty()) bad = model.limits().Check(xs[kU], xs[kV], xs[kR], u0, L);
-    if (bad.empty() && config.envelope) bad = config.envelope->Check(xs, psi_start);
+    const std::string bad = Divergence(model, config, integ.x(), u0, psi_start);
     if (!bad.empty()) {
       status.reason = SimulationStatus::kDiverged;
       status.time = integ.t();

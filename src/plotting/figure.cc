@@ -449,34 +449,80 @@ std::vector<std::vector<std::pair<double, double>>> Pieces(const AxesItem& it, c
   return pieces;
 }
 
+// A line series: the polyline pieces between non-finite points, simplified, then the markers.
+void DrawLineItem(const AxesItem& it, const Mapping& m, Writer* w) {
+  std::string& out = w->out;
+  out += "<g" + ClassAttr("series", it.css_class) + AttrList(it.attributes) +
+         (it.label.empty() ? "" : Attr("data-label", it.label)) + ">\n";
+  if (it.line.width > 0) {
+    for (const auto& full : Pieces(it, m)) {
+      if (full.size() < 2) continue;
+      const std::vector<std::pair<double, double>> piece = Simplify(full, 0.1);
+      out += "<polyline fill=\"none\"" + StrokeAttrs(it.line) + " stroke-linejoin=\"round\" points=\"";
+      for (std::size_t i = 0; i < piece.size(); ++i) out += (i ? " " : "") + Px(piece[i].first) + "," + Px(piece[i].second);
+      out += "\"/>\n";
+    }
+  }
+  if (it.line.marker != Marker::kNone) {
+    const std::size_t n = std::min(it.x.size(), it.y.size());
+    const std::size_t every = static_cast<std::size_t>(std::max(1, it.line.marker_every));
+    for (std::size_t i = 0; i < n; i += every) {
+      if (Finite(it.x[i]) && Finite(it.y[i])) {
+        w->Marker(it.line.marker, m.X(it.x[i]), m.Y(it.y[i]), it.line.marker_size, it.line.colour,
+                  it.line.marker_filled);
+      }
+    }
+  }
+  out += "</g>\n";
+}
+
+// A text annotation; horizontal text is shifted to stay inside the plot area.
+void DrawTextItem(const AxesItem& it, const Mapping& m, Writer* w) {
+  double x = m.X(it.x[0]) + it.dx;
+  const double y = m.Y(it.y[0]) + it.dy;
+  if (it.rotate == 0) {
+    // Keep horizontal text inside the plot area.
+    const double tw = TextWidth(it.text, it.size) * (it.bold ? 1.08 : 1.0);
+    const double start = it.anchor == Anchor::kStart ? x : (it.anchor == Anchor::kMiddle ? x - tw / 2 : x - tw);
+    const double lo = m.area.x + 3, hi = m.area.x + m.area.w - 3;
+    if (start + tw > hi) x -= start + tw - hi;
+    else if (start < lo) x += lo - start;
+  }
+  w->Text(x, y, it.text, it.size, it.colour, it.anchor, it.css_class.empty() ? "annotation" : it.css_class, it.rotate,
+          it.bold, true);
+}
+
+// A dimension line with heads at both ends and its label above the line, upright.
+void DrawDimensionItem(const AxesItem& it, const Mapping& m, Writer* w) {
+  std::string& out = w->out;
+  const double x1 = m.X(it.x[0]), y1 = m.Y(it.y[0]), x2 = m.X(it.x[1]), y2 = m.Y(it.y[1]);
+  const double len = std::hypot(x2 - x1, y2 - y1);
+  out += "<g class=\"dimension\"" + Attr("data-dimension", it.name) + Attr("data-value", DataValue(it.value)) + ">\n";
+  w->Line(x1, y1, x2, y2, it.colour, 1.1, "dimension-line");
+  if (len > 1e-9) {
+    const double ux = (x2 - x1) / len, uy = (y2 - y1) / len;
+    w->Head(x2, y2, ux, uy, it.colour);
+    w->Head(x1, y1, -ux, -uy, it.colour);
+    double angle = std::atan2(y2 - y1, x2 - x1) * 180.0 / M_PI;
+    // Upright, vertical text reading bottom to top.
+    if (angle > 90.0 - 1e-6) angle -= 180.0;
+    if (angle < -90.0 - 1e-6) angle += 180.0;
+    const double mx = (x1 + x2) / 2, my = (y1 + y2) / 2;
+    // Label above the (upright) line: offset along the rotated -y axis.
+    const double a = angle * M_PI / 180.0;
+    const double off = it.double_headed ? -13.0 : 5.0;  // double_headed: label on the other side
+    const double ox = std::sin(a) * off, oy = -std::cos(a) * off;
+    w->Text(mx + ox, my + oy, it.text, 11, it.colour, Anchor::kMiddle, "dimension-label", angle, false, true);
+  }
+  out += "</g>\n";
+}
+
 void DrawItem(const AxesItem& it, const Mapping& m, Writer* w) {
   std::string& out = w->out;
   switch (it.kind) {
-    case ItemKind::kLine: {
-      out += "<g" + ClassAttr("series", it.css_class) + AttrList(it.attributes) +
-             (it.label.empty() ? "" : Attr("data-label", it.label)) + ">\n";
-      if (it.line.width > 0) {
-        for (const auto& full : Pieces(it, m)) {
-          if (full.size() < 2) continue;
-          const std::vector<std::pair<double, double>> piece = Simplify(full, 0.1);
-          out += "<polyline fill=\"none\"" + StrokeAttrs(it.line) + " stroke-linejoin=\"round\" points=\"";
-          for (std::size_t i = 0; i < piece.size(); ++i) out += (i ? " " : "") + Px(piece[i].first) + "," + Px(piece[i].second);
-          out += "\"/>\n";
-        }
-      }
-      if (it.line.marker != Marker::kNone) {
-        const std::size_t n = std::min(it.x.size(), it.y.size());
-        const std::size_t every = static_cast<std::size_t>(std::max(1, it.line.marker_every));
-        for (std::size_t i = 0; i < n; i += every) {
-          if (Finite(it.x[i]) && Finite(it.y[i])) {
-            w->Marker(it.line.marker, m.X(it.x[i]), m.Y(it.y[i]), it.line.marker_size, it.line.colour,
-                      it.line.marker_filled);
-          }
-        }
-      }
-      out += "</g>\n";
+    case ItemKind::kLine:
+      DrawLineItem(it, m, w);
       return;
-    }
     case ItemKind::kPolygon: {
       std::vector<std::pair<double, double>> pts;
       for (std::size_t i = 0; i < it.x.size() && i < it.y.size(); ++i) pts.emplace_back(m.X(it.x[i]), m.Y(it.y[i]));
@@ -503,44 +549,12 @@ void DrawItem(const AxesItem& it, const Mapping& m, Writer* w) {
              AttrList(it.attributes) + "/>\n";
       return;
     }
-    case ItemKind::kText: {
-      double x = m.X(it.x[0]) + it.dx;
-      const double y = m.Y(it.y[0]) + it.dy;
-      if (it.rotate == 0) {
-        // Keep horizontal text inside the plot area.
-        const double tw = TextWidth(it.text, it.size) * (it.bold ? 1.08 : 1.0);
-        const double start = it.anchor == Anchor::kStart ? x : (it.anchor == Anchor::kMiddle ? x - tw / 2 : x - tw);
-        const double lo = m.area.x + 3, hi = m.area.x + m.area.w - 3;
-        if (start + tw > hi) x -= start + tw - hi;
-        else if (start < lo) x += lo - start;
-      }
-      w->Text(x, y, it.text, it.size, it.colour, it.anchor, it.css_class.empty() ? "annotation" : it.css_class, it.rotate,
-              it.bold, true);
+    case ItemKind::kText:
+      DrawTextItem(it, m, w);
       return;
-    }
-    case ItemKind::kDimension: {
-      const double x1 = m.X(it.x[0]), y1 = m.Y(it.y[0]), x2 = m.X(it.x[1]), y2 = m.Y(it.y[1]);
-      const double len = std::hypot(x2 - x1, y2 - y1);
-      out += "<g class=\"dimension\"" + Attr("data-dimension", it.name) + Attr("data-value", DataValue(it.value)) + ">\n";
-      w->Line(x1, y1, x2, y2, it.colour, 1.1, "dimension-line");
-      if (len > 1e-9) {
-        const double ux = (x2 - x1) / len, uy = (y2 - y1) / len;
-        w->Head(x2, y2, ux, uy, it.colour);
-        w->Head(x1, y1, -ux, -uy, it.colour);
-        double angle = std::atan2(y2 - y1, x2 - x1) * 180.0 / M_PI;
-        // Upright, vertical text reading bottom to top.
-        if (angle > 90.0 - 1e-6) angle -= 180.0;
-        if (angle < -90.0 - 1e-6) angle += 180.0;
-        const double mx = (x1 + x2) / 2, my = (y1 + y2) / 2;
-        // Label above the (upright) line: offset along the rotated -y axis.
-        const double a = angle * M_PI / 180.0;
-        const double off = it.double_headed ? -13.0 : 5.0;  // double_headed: label on the other side
-        const double ox = std::sin(a) * off, oy = -std::cos(a) * off;
-        w->Text(mx + ox, my + oy, it.text, 11, it.colour, Anchor::kMiddle, "dimension-label", angle, false, true);
-      }
-      out += "</g>\n";
+    case ItemKind::kDimension:
+      DrawDimensionItem(it, m, w);
       return;
-    }
     case ItemKind::kArrow: {
       const double x1 = m.X(it.x[0]), y1 = m.Y(it.y[0]), x2 = m.X(it.x[1]), y2 = m.Y(it.y[1]);
       const double len = std::hypot(x2 - x1, y2 - y1);
@@ -984,6 +998,75 @@ void Figure::AddLegendEntry(const std::string& label, const LineStyle& style) { 
 
 void Figure::AddLegendEntry(const std::string& label, const FillStyle& style) { legend_.AddLegendEntry(label, style); }
 
+namespace {
+
+// The figure legend: beside the title, beside the subtitle, or in a row of its own. Returns the top of the panel
+// grid, lowered when the legend takes a row.
+double DrawFigureLegend(const Axes& legend, const std::string& title, const std::string& subtitle, double W,
+                        double top, Writer* w) {
+  const std::vector<LegendEntry> fig_entries = LegendEntries(legend);
+  if (fig_entries.empty()) return top;
+  double total = -kLegendGap;
+  for (const LegendEntry& e : fig_entries) total += EntryWidth(e);
+  const double title_w = title.empty() ? 0 : TextWidth(title, 15) * 1.08;
+  const double subtitle_w = subtitle.empty() ? 0 : TextWidth(subtitle, 11.5);
+  double y;
+  if (!title.empty() && 12 + title_w + 30 + total <= W - 14) {
+    y = 20;
+  } else if (!subtitle.empty() && 12 + subtitle_w + 30 + total <= W - 14) {
+    y = top - 14;
+  } else {
+    y = top + 6;
+    top += 20;
+  }
+  w->out += "<g class=\"legend legend-figure\">\n";
+  double x = std::max(12.0, W - 14 - total);
+  for (const LegendEntry& e : fig_entries) {
+    DrawSwatch(e, x, y, w);
+    w->Text(x + kSwatch + 6, y + 4, e.label, kLegendSize, palette::kText, Anchor::kStart, "legend-label");
+    x += EntryWidth(e);
+  }
+  w->out += "</g>\n";
+  return top;
+}
+
+// Shared x per column: union of the data, the bottom panel labels it.
+void ShareColumnX(const std::deque<Axes>& axes, const std::vector<std::pair<int, int>>& positions, int cols,
+                  std::vector<PanelLayout>* layouts) {
+  for (int c = 0; c < cols; ++c) {
+    Range xr;
+    int bottom_row = -1;
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+      if (positions[i].second != c) continue;
+      if (axes[i].x_limits) xr.Add(axes[i].x_limits->first), xr.Add(axes[i].x_limits->second);
+      else if ((*layouts)[i].xr.valid()) xr.Add((*layouts)[i].xr.lo), xr.Add((*layouts)[i].xr.hi);
+      bottom_row = std::max(bottom_row, positions[i].first);
+    }
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+      if (positions[i].second != c) continue;
+      (*layouts)[i].xr = xr;
+      (*layouts)[i].show_x_labels = (*layouts)[i].show_x_title = positions[i].first == bottom_row;
+    }
+  }
+}
+
+// The final axis ranges of a panel: its explicit limits, else the padded data range (x not padded when shared).
+void ApplyLimits(const Axes& a, bool share_x, PanelLayout* l) {
+  if (a.x_limits) {
+    l->xr.lo = a.x_limits->first, l->xr.hi = a.x_limits->second;
+  } else {
+    Pad(&l->xr, share_x ? 0.0 : a.x_padding, a.x_include_zero);
+  }
+  if (a.y_limits) {
+    l->yr.lo = a.y_limits->first, l->yr.hi = a.y_limits->second;
+  } else {
+    Pad(&l->yr, a.y_padding, a.y_include_zero);
+  }
+  if (!a.show_x_tick_labels) l->show_x_labels = false;
+}
+
+}  // namespace
+
 std::string Figure::ToSvg(const std::string& plot_id) const {
   Writer w;
   const double W = width_, H = height_;
@@ -1004,31 +1087,7 @@ std::string Figure::ToSvg(const std::string& plot_id) const {
     w.Text(12, top + 8, subtitle, 11.5, palette::kAxis, Anchor::kStart, "figure-subtitle");
     top += 18;
   }
-  // Figure legend: beside the title, beside the subtitle, or in a row of its own.
-  const std::vector<LegendEntry> fig_entries = LegendEntries(legend_);
-  if (!fig_entries.empty()) {
-    double total = -kLegendGap;
-    for (const LegendEntry& e : fig_entries) total += EntryWidth(e);
-    const double title_w = title_.empty() ? 0 : TextWidth(title_, 15) * 1.08;
-    const double subtitle_w = subtitle.empty() ? 0 : TextWidth(subtitle, 11.5);
-    double y;
-    if (!title_.empty() && 12 + title_w + 30 + total <= W - 14) {
-      y = 20;
-    } else if (!subtitle.empty() && 12 + subtitle_w + 30 + total <= W - 14) {
-      y = top - 14;
-    } else {
-      y = top + 6;
-      top += 20;
-    }
-    w.out += "<g class=\"legend legend-figure\">\n";
-    double x = std::max(12.0, W - 14 - total);
-    for (const LegendEntry& e : fig_entries) {
-      DrawSwatch(e, x, y, &w);
-      w.Text(x + kSwatch + 6, y + 4, e.label, kLegendSize, palette::kText, Anchor::kStart, "legend-label");
-      x += EntryWidth(e);
-    }
-    w.out += "</g>\n";
-  }
+  top = DrawFigureLegend(legend_, title_, subtitle, W, top, &w);
   std::vector<std::string> caption_lines;
   if (!caption.empty()) caption_lines = WrapText(caption, 10.5, W - 24);
   const double bottom = caption_lines.empty() ? 4 : 10 + 14 * static_cast<double>(caption_lines.size());
@@ -1059,39 +1118,8 @@ std::string Figure::ToSvg(const std::string& plot_id) const {
     layouts[i].cell = Rect{c * col_w, row_y[r], col_w, row_y[r + 1] - row_y[r]};
     DataRanges(axes_[i], &layouts[i].xr, &layouts[i].yr);
   }
-  // Shared x per column: union of the data, the bottom panel labels it.
-  if (share_x) {
-    for (int c = 0; c < cols; ++c) {
-      Range xr;
-      int bottom_row = -1;
-      for (std::size_t i = 0; i < axes_.size(); ++i) {
-        if (positions_[i].second != c) continue;
-        if (axes_[i].x_limits) xr.Add(axes_[i].x_limits->first), xr.Add(axes_[i].x_limits->second);
-        else if (layouts[i].xr.valid()) xr.Add(layouts[i].xr.lo), xr.Add(layouts[i].xr.hi);
-        bottom_row = std::max(bottom_row, positions_[i].first);
-      }
-      for (std::size_t i = 0; i < axes_.size(); ++i) {
-        if (positions_[i].second != c) continue;
-        layouts[i].xr = xr;
-        layouts[i].show_x_labels = layouts[i].show_x_title = positions_[i].first == bottom_row;
-      }
-    }
-  }
-  for (std::size_t i = 0; i < axes_.size(); ++i) {
-    const Axes& a = axes_[i];
-    PanelLayout& l = layouts[i];
-    if (a.x_limits) {
-      l.xr.lo = a.x_limits->first, l.xr.hi = a.x_limits->second;
-    } else {
-      Pad(&l.xr, share_x ? 0.0 : a.x_padding, a.x_include_zero);
-    }
-    if (a.y_limits) {
-      l.yr.lo = a.y_limits->first, l.yr.hi = a.y_limits->second;
-    } else {
-      Pad(&l.yr, a.y_padding, a.y_include_zero);
-    }
-    if (!a.show_x_tick_labels) l.show_x_labels = false;
-  }
+  if (share_x) ShareColumnX(axes_, positions_, cols, &layouts);
+  for (std::size_t i = 0; i < axes_.size(); ++i) ApplyLimits(axes_[i], share_x, &layouts[i]);
   // Left margin per column: the widest y tick label of the column, so the plot areas align.
   std::vector<double> left(static_cast<std::size_t>(cols), 0.0);
   for (std::size_t i = 0; i < axes_.size(); ++i) {

@@ -251,6 +251,167 @@ void ShipOutlinePolygon(double length, double beam, double x_north, double y_eas
 
 // ---- trajectory ---------------------------------------------------------------------------------
 
+namespace {
+
+// Ship outlines to scale along the reference track (series[0]), at multiples of the interval from the execute.
+void AddShipOutlines(const std::vector<TrackSeries>& series, const TrajectoryPlotOptions& o, double t_exec,
+                     double length, double beam, Axes* ax, std::vector<std::string>* caption) {
+  const Trajectory& ref = *series[0].data;
+  double path = 0;
+  for (std::size_t i = 1; i < ref.size(); ++i) {
+    path += std::hypot(ref[Channel::kX][i] - ref[Channel::kX][i - 1], ref[Channel::kY][i] - ref[Channel::kY][i - 1]);
+  }
+  const double duration = ref.t.back() - ref.t.front();
+  double interval = o.outline_interval_s;
+  if (!(interval > 0)) interval = RoundInterval(path > 0 ? 2.5 * length / (path / duration) : duration / 10);
+  const char* colour = Colour(series[0], 0);
+  const std::string label = "ship outline every " + FormatNumber(interval, 3) + " s";
+  bool first = true;
+  const double k0 = std::ceil((ref.t.front() - t_exec) / interval - 1e-9);
+  for (double k = k0; t_exec + k * interval <= ref.t.back() + 1e-9; k += 1) {
+    const double t = t_exec + k * interval;
+    std::vector<double> e, n;
+    ShipOutlinePolygon(length, beam, At(ref.t, ref[Channel::kX], t), At(ref.t, ref[Channel::kY], t),
+                       At(ref.t, ref[Channel::kPsi], t), &e, &n);
+    FillStyle fs{colour, 0.14, colour, 1.0, 0.9};
+    ax->AddPolygon(e, n, fs, first ? label : "", "ship-outline",
+                   {{"data-time", DataValue(t)}, {"data-length", DataValue(length)}, {"data-beam", DataValue(beam)}});
+    first = false;
+  }
+  caption->push_back("Ship outlines to scale every " + FormatNumber(interval, 3) + " s: L = " +
+                     FormatNumber(length, 4) + " m, B = " + FormatNumber(beam, 3) + " m" +
+                     (o.ship.beam > 0 ? "." : " (B = L/7 assumed: the ship has no particular B)."));
+}
+
+// The manoeuvre frame of the reference run (xi along the approach course from the execute position, eta to
+// starboard), mapped to plot coordinates (east, north).
+struct TurnFrame {
+  const Trajectory& ref;
+  double xe, ye;  // north and east at the execute
+  double cp, sp;  // cos and sin of the approach course
+  double E(double xi, double eta) const { return ye + sp * xi + cp * eta; }
+  double N(double xi, double eta) const { return xe + cp * xi - sp * eta; }
+  double XiOf(double t) const {
+    return cp * (At(ref.t, ref[Channel::kX], t) - xe) + sp * (At(ref.t, ref[Channel::kY], t) - ye);
+  }
+};
+
+// What the annotations of a turn are placed from: the characteristics, the turn side s, the plot scale and the
+// end of the approach course line.
+struct TurnMarks {
+  double t_exec, length, advance, transfer, tactical, t90, t180;
+  int s;
+  double scale, xi_end;
+};
+
+// IMO limits: advance <= 4.5 L, tactical diameter <= 5 L.
+void AddImoLimits(const TurnFrame& f, const TurnMarks& k, Axes* ax) {
+  const int s = k.s;
+  const double scale = k.scale;
+  LineStyle lim{palette::kReddishPurple, 1.4, "8 4"};
+  const double a_lim = 4.5 * k.length, d_lim = 5.0 * k.length;
+  const double eta_hi = s * 1.15 * std::max(std::isfinite(k.tactical) ? k.tactical : d_lim, d_lim);
+  ax->AddLine({f.E(a_lim, -s * 0.2 * scale), f.E(a_lim, eta_hi)}, {f.N(a_lim, -s * 0.2 * scale), f.N(a_lim, eta_hi)},
+              lim, "IMO MSC.137(76) limits", "imo-limit",
+              {{"data-limit", "advance"}, {"data-value", DataValue(a_lim)}});
+  ax->AddText(f.E(a_lim, -s * 0.2 * scale), f.N(a_lim, -s * 0.2 * scale), "advance limit 4.5 L",
+              s > 0 ? Anchor::kStart : Anchor::kEnd, 0, -5, 10.5, palette::kReddishPurple, "imo-limit-label");
+  const double xi_hi = std::max(a_lim, k.xi_end);
+  ax->AddLine({f.E(0, s * d_lim), f.E(xi_hi, s * d_lim)}, {f.N(0, s * d_lim), f.N(xi_hi, s * d_lim)}, lim, "",
+              "imo-limit", {{"data-limit", "tactical_diameter"}, {"data-value", DataValue(d_lim)}});
+  const double xi180 = std::isfinite(k.t180) ? f.XiOf(k.t_exec + k.t180) : kNaN;
+  const double xi_label = (std::isfinite(xi180) ? std::max(xi180, 0.0) : 0.0) + 0.06 * scale;
+  ax->AddText(f.E(xi_label, s * d_lim), f.N(xi_label, s * d_lim), "tactical diameter limit 5 L", Anchor::kStart,
+              s > 0 ? -8 : 16, 0, 10.5, palette::kReddishPurple, "imo-limit-label", -90);
+}
+
+// Rudder execute, 90 and 180 deg points; their labels point away from (ce, cn).
+void AddTurnEvents(const TurnFrame& f, const TurnMarks& k, double ce, double cn, Axes* ax) {
+  const Trajectory& ref = f.ref;
+  const int s = k.s;
+  LineStyle ev{palette::kBlack, 0.0};
+  ev.marker = Marker::kTriangle, ev.marker_size = 9;
+  ax->AddLine({f.ye}, {f.xe}, ev, "rudder execute", "event execute", {{"data-time", DataValue(k.t_exec)}});
+  ax->AddText(f.ye, f.xe, "execute", s > 0 ? Anchor::kEnd : Anchor::kStart, s > 0 ? -9 : 9, 14, 11.5, palette::kText,
+              "event-label", 0, true);
+  LineStyle pt{palette::kBlack, 0.0};
+  pt.marker = Marker::kCircle, pt.marker_size = 7;
+  for (const auto& [dt, name] : {std::make_pair(k.t90, "90"), std::make_pair(k.t180, "180")}) {
+    if (!std::isfinite(dt)) continue;
+    const double te = k.t_exec + dt;
+    const double pe = At(ref.t, ref[Channel::kY], te), pn = At(ref.t, ref[Channel::kX], te);
+    if (!std::isfinite(pe) || !std::isfinite(pn)) continue;
+    ax->AddLine({pe}, {pn}, pt, std::string(name) == "90" ? "90\xC2\xB0 and 180\xC2\xB0 heading change" : "",
+                "event heading-" + std::string(name), {{"data-time", DataValue(te)}});
+    LabelAway(ax, pe, pn, ce, cn, std::string(name) + "\xC2\xB0", "event-label");
+  }
+}
+
+// Dimension lines of the advance, transfer and tactical diameter, with extension lines.
+void AddTurnDimensions(const TurnFrame& f, const TurnMarks& k, Axes* ax) {
+  const int s = k.s;
+  const double length = k.length, advance = k.advance, transfer = k.transfer, tactical = k.tactical;
+  LineStyle ext{palette::kMuted, 0.8, "3 3"};
+  const double off = 0.09 * k.scale;
+  auto L_of = [&](double v) { return length > 0 ? " (" + FormatNumber(v / length, 3) + " L)" : std::string(); };
+  if (std::isfinite(advance) && std::isfinite(transfer)) {
+    ax->AddLine({f.E(0, 0), f.E(0, -s * off * 1.3)}, {f.N(0, 0), f.N(0, -s * off * 1.3)}, ext, "", "extension");
+    ax->AddLine({f.E(advance, s * transfer), f.E(advance, -s * off * 1.3)},
+                {f.N(advance, s * transfer), f.N(advance, -s * off * 1.3)}, ext, "", "extension");
+    ax->AddDimension(f.E(0, -s * off), f.N(0, -s * off), f.E(advance, -s * off), f.N(advance, -s * off),
+                     "advance " + FormatNumber(advance, 3) + " m" + L_of(advance), "advance", advance, palette::kText,
+                     s < 0);
+    ax->AddDimension(f.E(advance, 0), f.N(advance, 0), f.E(advance, s * transfer), f.N(advance, s * transfer),
+                     "transfer " + FormatNumber(transfer, 3) + " m" + L_of(transfer), "transfer", transfer);
+  }
+  if (std::isfinite(tactical) && std::isfinite(k.t180)) {
+    const double xi180 = f.XiOf(k.t_exec + k.t180);
+    if (std::isfinite(xi180)) {
+      ax->AddDimension(f.E(xi180, 0), f.N(xi180, 0), f.E(xi180, s * tactical), f.N(xi180, s * tactical),
+                       "tactical diameter " + FormatNumber(tactical, 4) + " m" + L_of(tactical), "tactical_diameter",
+                       tactical);
+    }
+  }
+}
+
+// Events and dimension lines of the reference run, from its characteristics c.
+void AddTurnAnnotations(const Trajectory& ref, const Json* c, const TrajectoryPlotOptions& o, double t_exec,
+                        double length, Axes* ax) {
+  TurnMarks k;
+  k.t_exec = t_exec, k.length = length;
+  k.advance = Num(c, "advance_m"), k.transfer = Num(c, "transfer_m"), k.tactical = Num(c, "tactical_diameter_m");
+  k.t90 = Num(c, "t90_s"), k.t180 = Num(c, "t180_s");
+  k.s = (*c)["side"].type() == Json::Type::kString && (*c)["side"].AsString() == "port" ? -1 : 1;
+  const double psi0 = std::isfinite(Num(c, "psi0_deg"))
+                          ? DegToRad(Num(c, "psi0_deg"))
+                          : (ref.Has(Channel::kPsi) ? At(ref.t, ref[Channel::kPsi], t_exec) : 0.0);
+  const double xe = At(ref.t, ref[Channel::kX], t_exec), ye = At(ref.t, ref[Channel::kY], t_exec);
+  const TurnFrame f{ref, xe, ye, std::cos(psi0), std::sin(psi0)};
+  k.scale = std::max({std::isfinite(k.tactical) ? k.tactical : 0.0, std::isfinite(k.advance) ? k.advance : 0.0,
+                      length > 0 ? 3 * length : 0.0, 100.0});
+  // Centre for label placement: the middle of the track after the 90 deg point.
+  double ce = 0, cn = 0;
+  int count = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    if (std::isfinite(k.t90) && ref.t[i] < t_exec + k.t90) continue;
+    ce += ref[Channel::kY][i], cn += ref[Channel::kX][i], ++count;
+  }
+  if (count > 0) ce /= count, cn /= count;
+  else ce = f.E(0, k.s * k.scale / 2), cn = f.N(k.scale / 2, 0);
+
+  LineStyle muted{palette::kMuted, 1.0, "6 4"};
+  const double xi_start = std::min(0.0, f.XiOf(ref.t.front()));
+  const double max_adv = std::isfinite(Num(c, "max_advance_m")) ? Num(c, "max_advance_m") : k.advance;
+  k.xi_end = 1.08 * std::max({std::isfinite(max_adv) ? max_adv : 0.0, k.scale * 0.5});
+  ax->AddLine({f.E(xi_start, 0), f.E(k.xi_end, 0)}, {f.N(xi_start, 0), f.N(k.xi_end, 0)}, muted, "approach course",
+              "approach-course");
+  if (o.imo_limits && length > 0 && (*c).Has("imo")) AddImoLimits(f, k, ax);
+  AddTurnEvents(f, k, ce, cn, ax);
+  AddTurnDimensions(f, k, ax);
+}
+
+}  // namespace
+
 Figure TrajectoryPlot(const std::vector<TrackSeries>& series, const TrajectoryPlotOptions& o) {
   Figure fig(o.width, o.height, o.title);
   fig.subtitle = o.subtitle;
@@ -268,32 +429,8 @@ Figure TrajectoryPlot(const std::vector<TrackSeries>& series, const TrajectoryPl
   const double beam = o.ship.beam > 0 ? o.ship.beam : length / kAssumedLengthBeamRatio;
   std::vector<std::string> caption = {"Equal scales (1 m east = 1 m north)."};
 
-  // Ship outlines to scale along the reference track.
   if (length > 0 && ref.Has(Channel::kX) && ref.Has(Channel::kY) && ref.Has(Channel::kPsi) && ref.size() >= 2) {
-    double path = 0;
-    for (std::size_t i = 1; i < ref.size(); ++i) {
-      path += std::hypot(ref[Channel::kX][i] - ref[Channel::kX][i - 1], ref[Channel::kY][i] - ref[Channel::kY][i - 1]);
-    }
-    const double duration = ref.t.back() - ref.t.front();
-    double interval = o.outline_interval_s;
-    if (!(interval > 0)) interval = RoundInterval(path > 0 ? 2.5 * length / (path / duration) : duration / 10);
-    const char* colour = Colour(series[0], 0);
-    const std::string label = "ship outline every " + FormatNumber(interval, 3) + " s";
-    bool first = true;
-    const double k0 = std::ceil((ref.t.front() - t_exec) / interval - 1e-9);
-    for (double k = k0; t_exec + k * interval <= ref.t.back() + 1e-9; k += 1) {
-      const double t = t_exec + k * interval;
-      std::vector<double> e, n;
-      ShipOutlinePolygon(length, beam, At(ref.t, ref[Channel::kX], t), At(ref.t, ref[Channel::kY], t),
-                         At(ref.t, ref[Channel::kPsi], t), &e, &n);
-      FillStyle fs{colour, 0.14, colour, 1.0, 0.9};
-      ax.AddPolygon(e, n, fs, first ? label : "", "ship-outline",
-                    {{"data-time", DataValue(t)}, {"data-length", DataValue(length)}, {"data-beam", DataValue(beam)}});
-      first = false;
-    }
-    caption.push_back("Ship outlines to scale every " + FormatNumber(interval, 3) + " s: L = " +
-                      FormatNumber(length, 4) + " m, B = " + FormatNumber(beam, 3) + " m" +
-                      (o.ship.beam > 0 ? "." : " (B = L/7 assumed: the ship has no particular B)."));
+    AddShipOutlines(series, o, t_exec, length, beam, &ax, &caption);
   }
 
   for (std::size_t i = 0; i < series.size(); ++i) {
@@ -304,99 +441,7 @@ Figure TrajectoryPlot(const std::vector<TrackSeries>& series, const TrajectoryPl
                series[i].measured ? "track measured" : "track");
   }
 
-  // Events and dimension lines of the reference run.
-  const double advance = Num(c, "advance_m"), transfer = Num(c, "transfer_m"), tactical = Num(c, "tactical_diameter_m");
-  const double t90 = Num(c, "t90_s"), t180 = Num(c, "t180_s");
-  if (c != nullptr && ref.Has(Channel::kX) && ref.Has(Channel::kY)) {
-    const int s = (*c)["side"].type() == Json::Type::kString && (*c)["side"].AsString() == "port" ? -1 : 1;
-    const double psi0 = std::isfinite(Num(c, "psi0_deg")) ? DegToRad(Num(c, "psi0_deg"))
-                                                          : (ref.Has(Channel::kPsi) ? At(ref.t, ref[Channel::kPsi], t_exec) : 0.0);
-    const double xe = At(ref.t, ref[Channel::kX], t_exec), ye = At(ref.t, ref[Channel::kY], t_exec);
-    const double cp = std::cos(psi0), sp = std::sin(psi0);
-    // Manoeuvre frame (xi along the approach course, eta to starboard) -> plot (east, north).
-    auto E = [&](double xi, double eta) { return ye + sp * xi + cp * eta; };
-    auto N = [&](double xi, double eta) { return xe + cp * xi - sp * eta; };
-    auto XiOf = [&](double t) {
-      return cp * (At(ref.t, ref[Channel::kX], t) - xe) + sp * (At(ref.t, ref[Channel::kY], t) - ye);
-    };
-    const double scale = std::max({std::isfinite(tactical) ? tactical : 0.0, std::isfinite(advance) ? advance : 0.0,
-                                   length > 0 ? 3 * length : 0.0, 100.0});
-    // Centre for label placement: the middle of the track after the 90 deg point.
-    double ce = 0, cn = 0;
-    int count = 0;
-    for (std::size_t i = 0; i < ref.size(); ++i) {
-      if (std::isfinite(t90) && ref.t[i] < t_exec + t90) continue;
-      ce += ref[Channel::kY][i], cn += ref[Channel::kX][i], ++count;
-    }
-    if (count > 0) ce /= count, cn /= count;
-    else ce = E(0, s * scale / 2), cn = N(scale / 2, 0);
-
-    LineStyle muted{palette::kMuted, 1.0, "6 4"};
-    const double xi_start = std::min(0.0, XiOf(ref.t.front()));
-    const double max_adv = std::isfinite(Num(c, "max_advance_m")) ? Num(c, "max_advance_m") : advance;
-    const double xi_end = 1.08 * std::max({std::isfinite(max_adv) ? max_adv : 0.0, scale * 0.5});
-    ax.AddLine({E(xi_start, 0), E(xi_end, 0)}, {N(xi_start, 0), N(xi_end, 0)}, muted, "approach course",
-               "approach-course");
-
-    // IMO limits: advance <= 4.5 L, tactical diameter <= 5 L.
-    if (o.imo_limits && length > 0 && (*c).Has("imo")) {
-      LineStyle lim{palette::kReddishPurple, 1.4, "8 4"};
-      const double a_lim = 4.5 * length, d_lim = 5.0 * length;
-      const double eta_hi = s * 1.15 * std::max(std::isfinite(tactical) ? tactical : d_lim, d_lim);
-      ax.AddLine({E(a_lim, -s * 0.2 * scale), E(a_lim, eta_hi)}, {N(a_lim, -s * 0.2 * scale), N(a_lim, eta_hi)}, lim,
-                 "IMO MSC.137(76) limits", "imo-limit", {{"data-limit", "advance"}, {"data-value", DataValue(a_lim)}});
-      ax.AddText(E(a_lim, -s * 0.2 * scale), N(a_lim, -s * 0.2 * scale), "advance limit 4.5 L",
-                 s > 0 ? Anchor::kStart : Anchor::kEnd, 0, -5, 10.5, palette::kReddishPurple, "imo-limit-label");
-      const double xi_hi = std::max(a_lim, xi_end);
-      ax.AddLine({E(0, s * d_lim), E(xi_hi, s * d_lim)}, {N(0, s * d_lim), N(xi_hi, s * d_lim)}, lim, "", "imo-limit",
-                 {{"data-limit", "tactical_diameter"}, {"data-value", DataValue(d_lim)}});
-      const double xi180 = std::isfinite(t180) ? XiOf(t_exec + t180) : kNaN;
-      const double xi_label = (std::isfinite(xi180) ? std::max(xi180, 0.0) : 0.0) + 0.06 * scale;
-      ax.AddText(E(xi_label, s * d_lim), N(xi_label, s * d_lim), "tactical diameter limit 5 L", Anchor::kStart,
-                 s > 0 ? -8 : 16, 0, 10.5, palette::kReddishPurple, "imo-limit-label", -90);
-    }
-
-    // Rudder execute, 90 and 180 deg points.
-    LineStyle ev{palette::kBlack, 0.0};
-    ev.marker = Marker::kTriangle, ev.marker_size = 9;
-    ax.AddLine({ye}, {xe}, ev, "rudder execute", "event execute", {{"data-time", DataValue(t_exec)}});
-    ax.AddText(ye, xe, "execute", s > 0 ? Anchor::kEnd : Anchor::kStart, s > 0 ? -9 : 9, 14, 11.5, palette::kText,
-               "event-label", 0, true);
-    LineStyle pt{palette::kBlack, 0.0};
-    pt.marker = Marker::kCircle, pt.marker_size = 7;
-    for (const auto& [dt, name] : {std::make_pair(t90, "90"), std::make_pair(t180, "180")}) {
-      if (!std::isfinite(dt)) continue;
-      const double te = t_exec + dt;
-      const double pe = At(ref.t, ref[Channel::kY], te), pn = At(ref.t, ref[Channel::kX], te);
-      if (!std::isfinite(pe) || !std::isfinite(pn)) continue;
-      ax.AddLine({pe}, {pn}, pt, std::string(name) == "90" ? "90\xC2\xB0 and 180\xC2\xB0 heading change" : "",
-                 "event heading-" + std::string(name), {{"data-time", DataValue(te)}});
-      LabelAway(&ax, pe, pn, ce, cn, std::string(name) + "\xC2\xB0", "event-label");
-    }
-
-    // Dimension lines.
-    LineStyle ext{palette::kMuted, 0.8, "3 3"};
-    const double off = 0.09 * scale;
-    auto L_of = [&](double v) { return length > 0 ? " (" + FormatNumber(v / length, 3) + " L)" : std::string(); };
-    if (std::isfinite(advance) && std::isfinite(transfer)) {
-      ax.AddLine({E(0, 0), E(0, -s * off * 1.3)}, {N(0, 0), N(0, -s * off * 1.3)}, ext, "", "extension");
-      ax.AddLine({E(advance, s * transfer), E(advance, -s * off * 1.3)},
-                 {N(advance, s * transfer), N(advance, -s * off * 1.3)}, ext, "", "extension");
-      ax.AddDimension(E(0, -s * off), N(0, -s * off), E(advance, -s * off), N(advance, -s * off),
-                      "advance " + FormatNumber(advance, 3) + " m" + L_of(advance), "advance", advance, palette::kText,
-                      s < 0);
-      ax.AddDimension(E(advance, 0), N(advance, 0), E(advance, s * transfer), N(advance, s * transfer),
-                      "transfer " + FormatNumber(transfer, 3) + " m" + L_of(transfer), "transfer", transfer);
-    }
-    if (std::isfinite(tactical) && std::isfinite(t180)) {
-      const double xi180 = XiOf(t_exec + t180);
-      if (std::isfinite(xi180)) {
-        ax.AddDimension(E(xi180, 0), N(xi180, 0), E(xi180, s * tactical), N(xi180, s * tactical),
-                        "tactical diameter " + FormatNumber(tactical, 4) + " m" + L_of(tactical), "tactical_diameter",
-                        tactical);
-      }
-    }
-  }
+  if (c != nullptr && ref.Has(Channel::kX) && ref.Has(Channel::kY)) AddTurnAnnotations(ref, c, o, t_exec, length, &ax);
   fig.caption = Caption(caption);
   return fig;
 }

@@ -493,16 +493,15 @@ std::string PredictionSummary::Table() const {
 
 namespace {
 
-TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, const PredictionOptions& options) {
-  const Trajectory& trial = input.trajectory;
-  const std::string& file = input.file;
-  TrialPrediction result;
-  result.file = file;
+// The sample the prediction starts from: the first with weight > 0 and finite position and heading, and, for a
+// record that starts at rest (acceleration from rest), the first such sample with u >= 0.05 U_ref, since the
+// model's divergence limits need u > 0.01 U_ref.
+std::size_t PredictionStart(const Model& model, const Trajectory& trial, const std::string& file,
+                            const PredictionOptions& options, TrialPrediction* result) {
   if (trial.size() < 2) throw InputError(file + ": the trial has fewer than two samples");
   if (!trial.Has(Channel::kX) || !trial.Has(Channel::kY) || !trial.Has(Channel::kPsi)) {
     throw InputError(file + ": a trial to predict needs x_m, y_m and psi_deg");
   }
-  // t0: the first sample with weight > 0 and finite position and heading.
   std::size_t i0 = trial.size();
   for (std::size_t i = 0; i < trial.size(); ++i) {
     if (Valid(trial, i) && FiniteAt(trial, Channel::kX, i) && FiniteAt(trial, Channel::kY, i) &&
@@ -514,82 +513,69 @@ TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, con
   if (i0 + 1 >= trial.size()) {
     throw InputError(file + ": no sample with weight > 0 and finite position and heading to predict from");
   }
-  // A record that starts at rest (acceleration from rest): the model's divergence limits need
-  // u > 0.01 U_ref, so the prediction starts at the first valid sample with u >= 0.05 U_ref.
-  if (trial.Has(Channel::kU)) {
-    InputSchedule in = options.inputs;
-    in.AddRecorded(trial, file);
-    const std::size_t first = i0;
-    for (std::size_t i = first; i < trial.size(); ++i) {
-      if (!Valid(trial, i) || !FiniteAt(trial, Channel::kX, i) || !FiniteAt(trial, Channel::kY, i) ||
-          !FiniteAt(trial, Channel::kPsi, i) || !FiniteAt(trial, Channel::kU, i)) {
-        continue;
-      }
-      const double n = in.n.given ? in.n.At(trial.t[i]) : 0.0;
-      const double u_ref = options.reference_speed > 0 ? options.reference_speed : model.ReferenceSpeed(n);
-      if (trial[Channel::kU][i] >= 0.05 * u_ref) {
-        i0 = i;
-        break;
-      }
+  if (!trial.Has(Channel::kU)) return i0;
+  InputSchedule in = options.inputs;
+  in.AddRecorded(trial, file);
+  const std::size_t first = i0;
+  for (std::size_t i = first; i < trial.size(); ++i) {
+    if (!Valid(trial, i) || !FiniteAt(trial, Channel::kX, i) || !FiniteAt(trial, Channel::kY, i) ||
+        !FiniteAt(trial, Channel::kPsi, i) || !FiniteAt(trial, Channel::kU, i)) {
+      continue;
     }
-    if (i0 != first) {
-      result.notes.push_back("the record starts below 0.05 U_ref (at rest): the prediction starts at t = " +
-                             FormatDouble(trial.t[i0]) + " s");
+    const double n = in.n.given ? in.n.At(trial.t[i]) : 0.0;
+    const double u_ref = options.reference_speed > 0 ? options.reference_speed : model.ReferenceSpeed(n);
+    if (trial[Channel::kU][i] >= 0.05 * u_ref) {
+      i0 = i;
+      break;
     }
-    if (i0 + 1 >= trial.size()) throw InputError(file + ": the ship never gets under way in the record");
   }
-  const RudderRecord rudder = RecordedRudder(trial);
-  if (rudder.t.size() < 2) throw InputError(file + ": no rudder channel (delta_deg or delta_c_deg) to replay");
-  const double t0 = trial.t[i0];
-  const double t_last = trial.t.back();
-  result.start_time = t0;
-  result.rudder_source = rudder.source;
-  const ModelState<double> x0 = MeasuredState(trial, t0, options.initial_window, file);
-  result.initial_state = x0;
-  const double length = model.length();
+  if (i0 != first) {
+    result->notes.push_back("the record starts below 0.05 U_ref (at rest): the prediction starts at t = " +
+                            FormatDouble(trial.t[i0]) + " s");
+  }
+  if (i0 + 1 >= trial.size()) throw InputError(file + ": the ship never gets under way in the record");
+  return i0;
+}
 
-  // The manoeuvre and its execute.
+// The trial's manoeuvre (from its '# manoeuvre:' comment, else recognised from the rudder) and its execute
+// time; both are recorded in *result.
+std::optional<ManoeuvreSpec> TrialManoeuvre(const Trajectory& trial, TrialPrediction* result) {
   std::optional<ManoeuvreSpec> spec;
-  result.manoeuvre_source = "none";
+  result->manoeuvre_source = "none";
   const std::string comment = trial.Comment("manoeuvre");
   if (!comment.empty()) {
     try {
       ManoeuvreSpec s = ManoeuvreSpec::Parse(comment);
       if (s.type != ManoeuvreType::kRudderTable) {
         spec = s;
-        result.manoeuvre_source = "comment";
+        result->manoeuvre_source = "comment";
       }
     } catch (const InputError& e) {
-      result.notes.push_back("'# manoeuvre: " + comment + "' not used: " + e.what());
+      result->notes.push_back("'# manoeuvre: " + comment + "' not used: " + e.what());
     }
   }
   double recognised_exec = kNaN;
   std::optional<ManoeuvreSpec> recognised = RecogniseManoeuvre(trial, &recognised_exec);
   if (!spec && recognised) {
     spec = recognised;
-    result.manoeuvre_source = "recognised from the rudder";
+    result->manoeuvre_source = "recognised from the rudder";
   }
-  if (spec) result.manoeuvre = spec->text;
+  if (spec) result->manoeuvre = spec->text;
   double t_exec = trial.t.front();
   if (trial.execute_time) {
     t_exec = *trial.execute_time;
-  } else if (trial.t.front() <= 0.0 && 0.0 <= t_last) {
+  } else if (trial.t.front() <= 0.0 && 0.0 <= trial.t.back()) {
     t_exec = 0.0;
   } else if (recognised) {
     t_exec = recognised_exec;
   }
-  result.execute_time = t_exec;
+  result->execute_time = t_exec;
+  return spec;
+}
 
-  // Inputs, envelope and simulation settings.
-  SimulationConfig config;
-  config.integrator = options.integrator;
-  config.approach_speed = options.reference_speed;
-  config.inputs = options.inputs;
-  config.inputs.AddRecorded(trial, file);
-  config.sample = SampleInterval(trial);
-  config.extra_channels = true;
-  config.envelope = RecordEnvelope(trial, x0, length, options);
-
+// The recorded rudder as a rudder table to replay.
+ManoeuvreSpec RudderTable(const Model& model, const RudderRecord& rudder, const std::string& file,
+                          const PredictionOptions& options) {
   ManoeuvreSpec table;
   table.type = ManoeuvreType::kRudderTable;
   table.text = "rudder:" + file;
@@ -605,13 +591,22 @@ TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, con
       table.table_delta_deg[i] = rudder.deg[i] + model.rudder_time_constant() * slope;
     }
   }
+  return table;
+}
 
-  const bool closed = options.closed_loop == ClosedLoop::kAuto && spec && spec->type == ManoeuvreType::kZigzag;
-  result.mode = closed ? "closed_loop" : "replay";
+// The simulation of one trial, possibly in two parts (the rudder replayed up to the execute, then the manoeuvre
+// closed on the simulated heading); the parts are appended to `run`.
+struct PredictionRun {
+  const Model& model;
+  const SimulationConfig& config;
+  const std::string& file;
+  std::vector<std::string>* notes;
   Trajectory run;
   SimulationStatus status;
-  auto simulate = [&](const ManoeuvreSpec& m, const ModelState<double>& start, double t_start, double t_end,
-                      double heading_used) {
+
+  // Simulates m from `start` over [t_start, t_end]; the heading change already used counts against the envelope.
+  void Part(const ManoeuvreSpec& m, const ModelState<double>& start, double t_start, double t_end,
+            double heading_used) {
     SimulationConfig c = config;
     c.initial_state = start;
     c.start_time = t_start;
@@ -624,42 +619,29 @@ TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, con
       throw InputError(file + ": " + e.what());
     }
     for (const std::string& n : status.notes) {
-      if (std::find(result.notes.begin(), result.notes.end(), n) == result.notes.end()) result.notes.push_back(n);
+      if (std::find(notes->begin(), notes->end(), n) == notes->end()) notes->push_back(n);
     }
     Append(part, &run);
-  };
-  if (closed && t_exec > t0 + 1e-9) {
-    simulate(table, x0, t0, std::min(t_exec, t_last), 0.0);
-    if (status.ok() && t_exec < t_last && run.size() >= 1) {
-      const ModelState<double> xe = LastState(run);
-      simulate(*spec, xe, run.t.back(), t_last, std::abs(xe[kPsi] - x0[kPsi]));
-    }
-  } else if (closed) {
-    simulate(*spec, x0, t0, t_last, 0.0);
-  } else {
-    simulate(table, x0, t0, t_last, 0.0);
   }
-  if (!status.ok()) {
-    result.diverged = true;
-    result.divergence_time = status.time;
-    result.divergence_reason = StripDivergencePrefix(status.message);
-  } else {
-    result.divergence_time = kNaN;
-  }
+};
 
-  // The prediction at the trial's times.
-  Trajectory& pred = result.predicted;
-  pred.comments = {"prediction of " + file + " by shipfit predict (" + result.mode + ", rudder " +
-                       (closed ? "switched on the simulated heading after the execute" : "replayed from " + rudder.source) +
-                       ")",
+// The predicted record at the trial's times from i0 on, up to the end of the run, with comments that say how it
+// was made.
+void SamplePrediction(const Model& model, const Trajectory& trial, const std::string& file, std::size_t i0,
+                      const Trajectory& run, bool closed, const std::string& rudder_source,
+                      const std::optional<ManoeuvreSpec>& spec, double t0, double t_exec, TrialPrediction* result) {
+  Trajectory& pred = result->predicted;
+  const std::string rudder_how =
+      closed ? "switched on the simulated heading after the execute" : "replayed from " + rudder_source;
+  pred.comments = {"prediction of " + file + " by shipfit predict (" + result->mode + ", rudder " + rudder_how + ")",
                    "model: " + model.description()};
   if (spec) pred.comments.push_back("manoeuvre: " + spec->text);
   for (const std::string& c : trial.comments) {
     if (c.rfind("execute_times_s:", 0) == 0 && !closed) pred.comments.push_back(c);
   }
-  if (result.diverged) {
-    pred.comments.push_back("DIVERGED at t = " + FormatDouble(result.divergence_time) + " s: " +
-                            result.divergence_reason);
+  if (result->diverged) {
+    pred.comments.push_back("DIVERGED at t = " + FormatDouble(result->divergence_time) + " s: " +
+                            result->divergence_reason);
   }
   for (const auto& e : run.extra) pred.extra.push_back({e.name, {}});
   const double t_run_end = run.t.empty() ? t0 : run.t.back();
@@ -680,8 +662,12 @@ TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, con
     for (std::size_t e = 0; e < extras.size(); ++e) pred.extra[e].values.push_back(extras[e]);
   }
   if (!pred.t.empty() && t_exec >= pred.t.front() && t_exec <= pred.t.back()) pred.execute_time = t_exec;
+}
 
-  // Metrics over the samples with weight > 0 and finite values.
+// Position and heading RMS errors over the samples with weight > 0 and finite values (sample k of the prediction
+// is sample i0 + k of the trial); a diverged prediction keeps only the position RMS before the divergence.
+void ComparePrediction(const Trajectory& trial, std::size_t i0, double length, TrialPrediction* result) {
+  const Trajectory& pred = result->predicted;
   double sum_p = 0.0, sum_h = 0.0;
   int n_p = 0, n_h = 0;
   for (std::size_t k = 0; k < pred.size(); ++k) {
@@ -699,36 +685,95 @@ TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, con
       ++n_h;
     }
   }
-  result.samples_compared = n_p;
+  result->samples_compared = n_p;
   const double rms_p = n_p > 0 ? std::sqrt(sum_p / n_p) : kNaN;
   const double rms_h = n_h > 0 ? std::sqrt(sum_h / n_h) : kNaN;
-  if (result.diverged) {
-    result.position_rms_m = result.position_rms_L = result.heading_rms_deg = kNaN;
-    result.position_rms_before_divergence_m = rms_p;
+  if (result->diverged) {
+    result->position_rms_m = result->position_rms_L = result->heading_rms_deg = kNaN;
+    result->position_rms_before_divergence_m = rms_p;
   } else {
-    result.position_rms_m = rms_p;
-    result.position_rms_L = rms_p / length;
-    result.heading_rms_deg = rms_h;
+    result->position_rms_m = rms_p;
+    result->position_rms_L = rms_p / length;
+    result->heading_rms_deg = rms_h;
+  }
+}
+
+// Characteristics of both, measured from the trial's execute with the measured speed there (at t0 when the
+// state at the execute cannot be measured).
+void CompareCharacteristics(const Trajectory& trial, const ManoeuvreSpec& spec, double t0, double t_exec,
+                            const ModelState<double>& x0, double length, const PredictionOptions& options,
+                            const std::string& file, TrialPrediction* result) {
+  double speed = std::hypot(x0[kU], x0[kV]);
+  if (t_exec > t0) {
+    try {
+      const ModelState<double> xe = MeasuredState(trial, t_exec, options.initial_window, file);
+      speed = std::hypot(xe[kU], xe[kV]);
+    } catch (const InputError&) {
+    }
+  }
+  result->characteristics_measured =
+      CharacteristicsFrom(trial, spec, t_exec, length, speed, "measured", &result->notes);
+  if (!result->diverged) {
+    result->characteristics_predicted =
+        CharacteristicsFrom(result->predicted, spec, t_exec, length, speed, "predicted", &result->notes);
+    result->errors_percent = ErrorsPercent(result->characteristics_measured, result->characteristics_predicted);
+  }
+}
+
+TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, const PredictionOptions& options) {
+  const Trajectory& trial = input.trajectory;
+  const std::string& file = input.file;
+  TrialPrediction result;
+  result.file = file;
+  const std::size_t i0 = PredictionStart(model, trial, file, options, &result);
+  const RudderRecord rudder = RecordedRudder(trial);
+  if (rudder.t.size() < 2) throw InputError(file + ": no rudder channel (delta_deg or delta_c_deg) to replay");
+  const double t0 = trial.t[i0];
+  const double t_last = trial.t.back();
+  result.start_time = t0;
+  result.rudder_source = rudder.source;
+  const ModelState<double> x0 = MeasuredState(trial, t0, options.initial_window, file);
+  result.initial_state = x0;
+  const double length = model.length();
+  const std::optional<ManoeuvreSpec> spec = TrialManoeuvre(trial, &result);
+  const double t_exec = result.execute_time;
+
+  // Inputs, envelope and simulation settings.
+  SimulationConfig config;
+  config.integrator = options.integrator;
+  config.approach_speed = options.reference_speed;
+  config.inputs = options.inputs;
+  config.inputs.AddRecorded(trial, file);
+  config.sample = SampleInterval(trial);
+  config.extra_channels = true;
+  config.envelope = RecordEnvelope(trial, x0, length, options);
+  const ManoeuvreSpec table = RudderTable(model, rudder, file, options);
+
+  const bool closed = options.closed_loop == ClosedLoop::kAuto && spec && spec->type == ManoeuvreType::kZigzag;
+  result.mode = closed ? "closed_loop" : "replay";
+  PredictionRun sim{model, config, file, &result.notes, {}, {}};
+  if (closed && t_exec > t0 + 1e-9) {
+    sim.Part(table, x0, t0, std::min(t_exec, t_last), 0.0);
+    if (sim.status.ok() && t_exec < t_last && sim.run.size() >= 1) {
+      const ModelState<double> xe = LastState(sim.run);
+      sim.Part(*spec, xe, sim.run.t.back(), t_last, std::abs(xe[kPsi] - x0[kPsi]));
+    }
+  } else if (closed) {
+    sim.Part(*spec, x0, t0, t_last, 0.0);
+  } else {
+    sim.Part(table, x0, t0, t_last, 0.0);
+  }
+  if (!sim.status.ok()) {
+    result.diverged = true;
+    result.divergence_time = sim.status.time;
+    result.divergence_reason = StripDivergencePrefix(sim.status.message);
+  } else {
+    result.divergence_time = kNaN;
   }
 
-  // Characteristics of both, measured from the trial's execute with the measured speed there.
-  if (spec) {
-    double speed = std::hypot(x0[kU], x0[kV]);
-    if (t_exec > t0) {
-      try {
-        const ModelState<double> xe = MeasuredState(trial, t_exec, options.initial_window, file);
-        speed = std::hypot(xe[kU], xe[kV]);
-      } catch (const InputError&) {
-      }
-    }
-    result.characteristics_measured =
-        CharacteristicsFrom(trial, *spec, t_exec, length, speed, "measured", &result.notes);
-    if (!result.diverged) {
-      result.characteristics_predicted =
-          CharacteristicsFrom(pred, *spec, t_exec, length, speed, "predicted", &result.notes);
-      result.errors_percent = ErrorsPercent(result.characteristics_measured, result.characteristics_predicted);
-    }
-  }
+  SamplePrediction(model, trial, file, i0, sim.run, closed, rudder.source, spec, t0, t_exec, &result);
+  ComparePrediction(trial, i0, length, &result);
+  if (spec) CompareCharacteristics(trial, *spec, t0, t_exec, x0, length, options, file, &result);
   return result;
 }
 

@@ -401,47 +401,58 @@ Trajectory CutTrajectory(const Trajectory& trajectory, double from, double to) {
 
 // ---- delimited text -----------------------------------------------------------------------------
 
-Trajectory ImportDelimitedText(const std::string& path, const std::string& text, const ImportOptions& options,
-                               ImportReport* report) {
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  std::vector<std::string> header;
-  int header_line = 0;
+namespace {
+
+// The header row of a delimited file: the first line that is neither blank nor a '#' comment.
+struct DelimitedHeader {
+  std::vector<std::string> names;
+  int line = 0;
   char delimiter = ',';
-  // Header: the first line that is neither blank nor a '#' comment.
+  bool trailing_delimiter = false;  // every line ends with a delimiter (an empty last field, dropped)
+};
+
+DelimitedHeader ReadHeader(const std::string& path, std::istream& in, int* line_no) {
+  DelimitedHeader h;
+  std::string line;
   while (std::getline(in, line)) {
-    ++line_no;
+    ++*line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string trimmed = Trim(line);
     if (trimmed.empty() || trimmed[0] == '#') continue;
-    delimiter = DetectDelimiter(trimmed);
-    header = SplitDelimited(trimmed, delimiter, true);
-    header_line = line_no;
+    h.delimiter = DetectDelimiter(trimmed);
+    h.names = SplitDelimited(trimmed, h.delimiter, true);
+    h.line = *line_no;
     break;
   }
+  std::vector<std::string>& header = h.names;
   if (header.empty()) throw InputError(path + ": no header row");
-  bool trailing_delimiter = header.size() > 1 && header.back().empty();
-  if (trailing_delimiter) header.pop_back();
+  h.trailing_delimiter = header.size() > 1 && header.back().empty();
+  if (h.trailing_delimiter) header.pop_back();
   for (std::size_t k = 0; k < header.size(); ++k) {
     if (header[k].empty()) {
-      throw InputError(Where(path, header_line, "column " + std::to_string(k + 1) + " has no name"));
+      throw InputError(Where(path, h.line, "column " + std::to_string(k + 1) + " has no name"));
     }
     if (std::count(header.begin(), header.end(), header[k]) > 1) {
-      throw InputError(Where(path, header_line, "duplicate column '" + header[k] + "'"));
+      throw InputError(Where(path, h.line, "duplicate column '" + header[k] + "'"));
     }
   }
-  report->format = "delimited (" + DelimiterName(delimiter) + ")";
+  return h;
+}
 
-  // Which source column fills which trial column.
-  struct Target {
-    std::string column;  // trial column
-    std::size_t source = 0;
-    double factor = 1.0;  // source value * factor = value in the trial column's unit
-    bool negate = false;
-    std::vector<double> values;
-  };
-  std::vector<Target> targets;
+// A source column that fills a trial column.
+struct ImportTarget {
+  std::string column;  // trial column
+  std::size_t source = 0;
+  double factor = 1.0;  // source value * factor = value in the trial column's unit
+  bool negate = false;
+  std::vector<double> values;
+};
+
+// Which source column fills which trial column: the --map pairs first, then every trial column the file has
+// under its own name (unless that column is already mapped). --units and --negate must name imported columns.
+std::vector<ImportTarget> MapColumns(const std::string& path, const std::vector<std::string>& header,
+                                     const ImportOptions& options) {
+  std::vector<ImportTarget> targets;
   auto find_source = [&](const std::string& name) -> std::ptrdiff_t {
     const auto it = std::find(header.begin(), header.end(), name);
     return it == header.end() ? -1 : it - header.begin();
@@ -450,7 +461,7 @@ Trajectory ImportDelimitedText(const std::string& path, const std::string& text,
     if (!IsTrialColumn(target)) {
       throw InputError("--map: '" + target + "' is not a trial column (known: " + Join(TrialColumnNames()) + ")");
     }
-    for (const Target& t : targets) {
+    for (const ImportTarget& t : targets) {
       if (t.column == target) throw InputError("--map: '" + target + "' is mapped twice");
     }
     const std::ptrdiff_t k = find_source(source);
@@ -461,30 +472,38 @@ Trajectory ImportDelimitedText(const std::string& path, const std::string& text,
     targets.push_back({target, static_cast<std::size_t>(k), 1.0, false, {}});
   }
   for (const std::string& name : TrialColumnNames()) {
-    const bool mapped = std::any_of(targets.begin(), targets.end(), [&](const Target& t) { return t.column == name; });
+    const bool mapped =
+        std::any_of(targets.begin(), targets.end(), [&](const ImportTarget& t) { return t.column == name; });
     if (mapped) continue;
     const std::ptrdiff_t k = find_source(name);
     const bool used = std::any_of(targets.begin(), targets.end(),
-                                  [&](const Target& t) { return static_cast<std::ptrdiff_t>(t.source) == k; });
+                                  [&](const ImportTarget& t) { return static_cast<std::ptrdiff_t>(t.source) == k; });
     if (k >= 0 && !used) targets.push_back({name, static_cast<std::size_t>(k), 1.0, false, {}});
   }
-  if (std::none_of(targets.begin(), targets.end(), [](const Target& t) { return t.column == "t_s"; })) {
+  if (std::none_of(targets.begin(), targets.end(), [](const ImportTarget& t) { return t.column == "t_s"; })) {
     throw InputError(path + ": no time column: give --map t_s=COLUMN (the file's columns: " + Quoted(header) + ")");
   }
   for (const auto& units_entry : options.units) {
     // A named copy: a lambda may not capture a structured binding in C++17 (clang rejects it).
     const std::string column = units_entry.first;
-    const bool known = std::any_of(targets.begin(), targets.end(), [&](const Target& t) {
+    const bool known = std::any_of(targets.begin(), targets.end(), [&](const ImportTarget& t) {
       return t.column == column || header[t.source] == column;
     });
     if (!known) throw InputError("--units: '" + column + "' is neither an imported trial column nor its source column");
   }
   for (const std::string& column : options.negate) {
-    if (std::none_of(targets.begin(), targets.end(), [&](const Target& t) { return t.column == column; })) {
+    if (std::none_of(targets.begin(), targets.end(), [&](const ImportTarget& t) { return t.column == column; })) {
       throw InputError("--negate: '" + column + "' is not an imported trial column");
     }
   }
-  for (Target& target : targets) {
+  return targets;
+}
+
+// Each target's unit factor and sign (unit from --units, else the source column's name, else the trial column's
+// own), described in the report; then the columns nothing imports.
+void ResolveUnits(const std::string& path, const std::vector<std::string>& header, const ImportOptions& options,
+                  std::vector<ImportTarget>* targets, ImportReport* report) {
+  for (ImportTarget& target : *targets) {
     const std::string& source = header[target.source];
     std::string unit;
     for (const auto& [column, u] : options.units) {
@@ -511,19 +530,49 @@ Trajectory ImportDelimitedText(const std::string& path, const std::string& text,
     report->columns.push_back(description);
   }
   for (std::size_t k = 0; k < header.size(); ++k) {
-    if (std::none_of(targets.begin(), targets.end(), [&](const Target& t) { return t.source == k; })) {
+    if (std::none_of(targets->begin(), targets->end(), [&](const ImportTarget& t) { return t.source == k; })) {
       report->unused_columns.push_back(header[k]);
     }
   }
+}
 
-  // Rows.
+// One cell of a data row into its target's unit and sign; an empty cell is NaN (but not for the time). With a
+// delimiter other than ',' a decimal comma is accepted too.
+double ReadCell(const std::string& path, int line_no, const std::vector<std::string>& header, char delimiter,
+                const std::string& cell, const ImportTarget& target) {
+  double value = kNaN;
+  if (cell.empty()) {
+    if (target.column == "t_s") {
+      throw InputError(Where(path, line_no, "the time ('" + header[target.source] + "') is empty"));
+    }
+  } else if (!ParseDecimal(cell, &value)) {  // decimal only, as the trial reader
+    std::string comma = cell;
+    std::replace(comma.begin(), comma.end(), ',', '.');
+    if (delimiter == ',' || !ParseDecimal(comma, &value)) {
+      throw InputError(Where(path, line_no, "column '" + header[target.source] + "': '" + cell +
+                                                "' is not a finite number" + HexHint(comma)));
+    }
+  }
+  value *= target.factor;
+  if (target.negate) value = -value;
+  if (target.column == "weight" && !(value >= 0.0 && value <= 1.0)) {
+    throw InputError(Where(path, line_no, "weight ('" + header[target.source] + "') " + cell + " is outside [0, 1]"));
+  }
+  return value;
+}
+
+// The data rows after the header into the targets' values; the time must increase.
+void ReadRows(const std::string& path, const DelimitedHeader& h, std::istream& in, int* line_no,
+              std::vector<ImportTarget>* targets, ImportReport* report) {
+  const std::vector<std::string>& header = h.names;
   std::size_t time_target = 0;
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    if (targets[i].column == "t_s") time_target = i;
+  for (std::size_t i = 0; i < targets->size(); ++i) {
+    if ((*targets)[i].column == "t_s") time_target = i;
   }
   double previous_time = kNaN;
+  std::string line;
   while (std::getline(in, line)) {
-    ++line_no;
+    ++*line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string trimmed = Trim(line);
     if (trimmed.empty()) {
@@ -531,50 +580,70 @@ Trajectory ImportDelimitedText(const std::string& path, const std::string& text,
       continue;
     }
     if (trimmed[0] == '#') continue;
-    std::vector<std::string> fields = SplitDelimited(trimmed, delimiter, false);
+    std::vector<std::string> fields = SplitDelimited(trimmed, h.delimiter, false);
     if (std::all_of(fields.begin(), fields.end(), [](const std::string& f) { return f.empty(); })) {
       ++report->empty_rows_skipped;
       continue;
     }
-    if (trailing_delimiter && fields.size() == header.size() + 1 && fields.back().empty()) fields.pop_back();
+    if (h.trailing_delimiter && fields.size() == header.size() + 1 && fields.back().empty()) fields.pop_back();
     if (fields.size() != header.size()) {
-      throw InputError(Where(path, line_no, "expected " + std::to_string(header.size()) + " fields, found " +
-                                                std::to_string(fields.size())));
+      throw InputError(Where(path, *line_no, "expected " + std::to_string(header.size()) + " fields, found " +
+                                                 std::to_string(fields.size())));
     }
     ++report->rows_read;
-    for (Target& target : targets) {
-      const std::string& cell = fields[target.source];
-      double value = kNaN;
-      if (cell.empty()) {
-        if (target.column == "t_s") throw InputError(Where(path, line_no, "the time ('" + header[target.source] + "') is empty"));
-      } else if (!ParseDecimal(cell, &value)) {  // decimal only, as the trial reader
-        std::string comma = cell;
-        std::replace(comma.begin(), comma.end(), ',', '.');
-        if (delimiter == ',' || !ParseDecimal(comma, &value)) {
-          throw InputError(Where(path, line_no, "column '" + header[target.source] + "': '" + cell +
-                                                    "' is not a finite number" + HexHint(comma)));
-        }
-      }
-      value *= target.factor;
-      if (target.negate) value = -value;
-      if (target.column == "weight" && !(value >= 0.0 && value <= 1.0)) {
-        throw InputError(Where(path, line_no, "weight ('" + header[target.source] + "') " + cell + " is outside [0, 1]"));
-      }
-      target.values.push_back(value);
+    for (ImportTarget& target : *targets) {
+      target.values.push_back(ReadCell(path, *line_no, header, h.delimiter, fields[target.source], target));
     }
-    const double time = targets[time_target].values.back();
+    const double time = (*targets)[time_target].values.back();
     if (std::isfinite(previous_time) && !(time > previous_time)) {
-      throw InputError(Where(path, line_no, "time " + FormatDouble(time) + " s does not increase (previous " +
-                                                FormatDouble(previous_time) + " s)"));
+      throw InputError(Where(path, *line_no, "time " + FormatDouble(time) + " s does not increase (previous " +
+                                                 FormatDouble(previous_time) + " s)"));
     }
     previous_time = time;
   }
   if (report->rows_read < 2) throw InputError(path + ": fewer than two data rows");
+}
 
+// x_m, y_m from lat_deg, lon_deg in a local frame at the --origin, else at the first position.
+void ProjectLatLon(const std::string& path, const std::vector<double>& lat, const std::vector<double>& lon,
+                   const ImportOptions& options, Trajectory* traj) {
+  if (traj->Has(Channel::kX) || traj->Has(Channel::kY)) {
+    throw InputError(path + ": positions given twice (x_m/y_m and lat_deg/lon_deg)");
+  }
+  double lat0 = kNaN, lon0 = kNaN;
+  if (options.origin) {
+    lat0 = options.origin->first;
+    lon0 = options.origin->second;
+  } else {
+    for (std::size_t i = 0; i < lat.size(); ++i) {
+      if (std::isfinite(lat[i]) && std::isfinite(lon[i])) {
+        lat0 = lat[i];
+        lon0 = lon[i];
+        break;
+      }
+    }
+  }
+  if (!std::isfinite(lat0)) throw InputError(path + ": no position (every lat_deg/lon_deg cell is empty)");
+  const LocalFrame frame(lat0, lon0);
+  std::vector<double> x(lat.size(), kNaN), y(lat.size(), kNaN);
+  for (std::size_t i = 0; i < lat.size(); ++i) {
+    if (!std::isfinite(lat[i]) || !std::isfinite(lon[i])) continue;
+    if (std::abs(lat[i]) > 90.0) throw InputError(path + ": latitude " + FormatDouble(lat[i]) + " is not in -90..90");
+    frame.ToNorthEast(lat[i], lon[i], &x[i], &y[i]);
+  }
+  (*traj)[Channel::kX] = x;
+  (*traj)[Channel::kY] = y;
+  traj->comments.push_back("origin_lat_lon_deg: " + FormatDouble(lat0) + ", " + FormatDouble(lon0));
+}
+
+// The trajectory of the imported columns: channels in SI units (psi unwrapped), other trial columns as extras,
+// lat/lon projected.
+Trajectory AssembleTrajectory(const std::string& path, const std::vector<ImportTarget>& targets,
+                              const ImportOptions& options) {
   Trajectory traj;
   const std::vector<double>* lat = nullptr;
   const std::vector<double>* lon = nullptr;
-  for (Target& target : targets) {
+  for (const ImportTarget& target : targets) {
     const std::string& c = target.column;
     if (c == "t_s") {
       traj.t = target.values;
@@ -599,48 +668,39 @@ Trajectory ImportDelimitedText(const std::string& path, const std::string& text,
     }
   }
   if ((lat == nullptr) != (lon == nullptr)) throw InputError(path + ": lat_deg and lon_deg go together (map both)");
-  if (lat != nullptr) {
-    if (traj.Has(Channel::kX) || traj.Has(Channel::kY)) {
-      throw InputError(path + ": positions given twice (x_m/y_m and lat_deg/lon_deg)");
-    }
-    double lat0 = kNaN, lon0 = kNaN;
-    if (options.origin) {
-      lat0 = options.origin->first;
-      lon0 = options.origin->second;
-    } else {
-      for (std::size_t i = 0; i < lat->size(); ++i) {
-        if (std::isfinite((*lat)[i]) && std::isfinite((*lon)[i])) {
-          lat0 = (*lat)[i];
-          lon0 = (*lon)[i];
-          break;
-        }
-      }
-    }
-    if (!std::isfinite(lat0)) throw InputError(path + ": no position (every lat_deg/lon_deg cell is empty)");
-    const LocalFrame frame(lat0, lon0);
-    std::vector<double> x(lat->size(), kNaN), y(lat->size(), kNaN);
-    for (std::size_t i = 0; i < lat->size(); ++i) {
-      if (!std::isfinite((*lat)[i]) || !std::isfinite((*lon)[i])) continue;
-      if (std::abs((*lat)[i]) > 90.0) throw InputError(path + ": latitude " + FormatDouble((*lat)[i]) + " is not in -90..90");
-      frame.ToNorthEast((*lat)[i], (*lon)[i], &x[i], &y[i]);
-    }
-    traj[Channel::kX] = x;
-    traj[Channel::kY] = y;
-    traj.comments.push_back("origin_lat_lon_deg: " + FormatDouble(lat0) + ", " + FormatDouble(lon0));
-  }
-  if (traj.Has(Channel::kX) && traj.Has(Channel::kY)) {
-    const std::vector<bool> frozen = DetectGnssFreezes(traj[Channel::kX], traj[Channel::kY], options.freeze_jump_factor,
-                                                       options.freeze_min_jump_m, &report->freezes);
-    if (report->freezes > 0) {
-      if (traj.weight.empty()) traj.weight.assign(traj.size(), 1.0);
-      for (std::size_t i = 0; i < frozen.size(); ++i) {
-        if (!frozen[i]) continue;
-        for (std::size_t k = i; k < frozen.size() && k <= i + static_cast<std::size_t>(options.freeze_margin); ++k) {
-          traj.weight[k] = 0.0;
-        }
-      }
+  if (lat != nullptr) ProjectLatLon(path, *lat, *lon, options, &traj);
+  return traj;
+}
+
+// Samples where the GNSS position froze (and options.freeze_margin after each) get weight 0.
+void MarkGnssFreezes(const ImportOptions& options, Trajectory* traj, ImportReport* report) {
+  if (!traj->Has(Channel::kX) || !traj->Has(Channel::kY)) return;
+  const std::vector<bool> frozen = DetectGnssFreezes((*traj)[Channel::kX], (*traj)[Channel::kY],
+                                                     options.freeze_jump_factor, options.freeze_min_jump_m,
+                                                     &report->freezes);
+  if (report->freezes == 0) return;
+  if (traj->weight.empty()) traj->weight.assign(traj->size(), 1.0);
+  for (std::size_t i = 0; i < frozen.size(); ++i) {
+    if (!frozen[i]) continue;
+    for (std::size_t k = i; k < frozen.size() && k <= i + static_cast<std::size_t>(options.freeze_margin); ++k) {
+      traj->weight[k] = 0.0;
     }
   }
+}
+
+}  // namespace
+
+Trajectory ImportDelimitedText(const std::string& path, const std::string& text, const ImportOptions& options,
+                               ImportReport* report) {
+  std::istringstream in(text);
+  int line_no = 0;
+  const DelimitedHeader header = ReadHeader(path, in, &line_no);
+  report->format = "delimited (" + DelimiterName(header.delimiter) + ")";
+  std::vector<ImportTarget> targets = MapColumns(path, header.names, options);
+  ResolveUnits(path, header.names, options, &targets, report);
+  ReadRows(path, header, in, &line_no, &targets, report);
+  Trajectory traj = AssembleTrajectory(path, targets, options);
+  MarkGnssFreezes(options, &traj, report);
   return traj;
 }
 

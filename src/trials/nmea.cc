@@ -243,260 +243,332 @@ bool LooksLikeNmea(const std::string& text) {
   return false;
 }
 
-Trajectory ImportNmeaText(const std::string& path, const std::string& text, const ImportOptions& options,
-                          ImportReport* report) {
-  report->format = "nmea";
-  static const char* const kRead[] = {"GGA", "RMC", "VTG", "HDT", "THS", "ROT", "RSA",
-                                      "MWV", "MWD", "VBW", "RPM", "VDR"};
-  // ---- pass 1: sentences with their epoch (the last UTC time of GGA/RMC before them)
+namespace {
+
+constexpr const char* kReadSentences[] = {"GGA", "RMC", "VTG", "HDT", "THS", "ROT", "RSA",
+                                          "MWV", "MWD", "VBW", "RPM", "VDR"};
+
+// Pass 1 of the import: the sentences read, each with its epoch (the last UTC time of GGA/RMC before it), and
+// the counts of what was left out.
+struct NmeaLog {
   std::vector<Sentence> sentences;
   std::vector<double> epochs;  // [s] since the first time, strictly increasing
   double first_time = kNaN;    // seconds of the first day
   double day_offset = 0.0;
   std::string first_date;  // ddmmyy of RMC
   int not_nmea_lines = 0, before_first_time = 0, time_backwards = 0;
-  {
-    std::istringstream in(text);
-    std::string line;
-    int line_no = 0;
-    while (std::getline(in, line)) {
-      ++line_no;
-      const std::string trimmed = Trim(line);
-      if (trimmed.empty()) {
-        ++report->empty_rows_skipped;
-        continue;
-      }
-      const auto start = trimmed.find('$');
-      if (start == std::string::npos) {
-        ++not_nmea_lines;
-        continue;
-      }
-      const NmeaChecksum check = CheckNmeaChecksum(trimmed);
-      if (check == NmeaChecksum::kBad) {
-        ++report->bad_checksums;
-        continue;
-      }
-      if (check == NmeaChecksum::kMissing) ++report->missing_checksums;
-      const auto star = trimmed.find('*', start);
-      const std::string body =
-          trimmed.substr(start + 1, star == std::string::npos ? std::string::npos : star - start - 1);
-      Sentence s;
-      s.fields = Split(body, ',');
-      s.line = line_no;
-      ++report->rows_read;
-      const std::string address = Trim(s.fields[0]);
-      if (address.size() != 5 || address[0] == 'P') {
-        ++report->unused_sentences;
-        continue;
-      }
-      s.type = address.substr(2);
-      if (std::find(std::begin(kRead), std::end(kRead), s.type) == std::end(kRead)) {
-        ++report->unused_sentences;
-        continue;
-      }
-      if (s.type == "GGA" || s.type == "RMC") {
-        double utc = 0;
-        if (ParseUtc(FieldText(s, 1), &utc)) {
-          if (!std::isfinite(first_time)) {
-            first_time = utc;
-            if (s.type == "RMC") first_date = FieldText(s, 9);
-          }
-          if (first_date.empty() && s.type == "RMC" && epochs.size() <= 1) first_date = FieldText(s, 9);
-          double time = utc + day_offset - first_time;
-          if (!epochs.empty() && time < epochs.back() - 43200.0) {  // past midnight
-            day_offset += 86400.0;
-            time += 86400.0;
-          }
-          if (epochs.empty() || time > epochs.back() + 1e-9) {
-            epochs.push_back(time);
-          } else if (time < epochs.back() - 1e-9) {
-            ++time_backwards;
-            ++report->invalid_sentences;
-            continue;
-          }
-        }
-      }
-      s.epoch = static_cast<int>(epochs.size()) - 1;
-      if (s.epoch < 0) {
-        ++before_first_time;
-        continue;
-      }
-      sentences.push_back(std::move(s));
-    }
+};
+
+// One line as a sentence of a type the import reads; false (counted in the report) for anything else.
+bool ParseSentenceLine(const std::string& trimmed, int line_no, NmeaLog* log, ImportReport* report, Sentence* out) {
+  const auto start = trimmed.find('$');
+  if (start == std::string::npos) {
+    ++log->not_nmea_lines;
+    return false;
   }
-  if (epochs.size() < 2) {
-    throw InputError(path + ": fewer than two UTC times (GGA or RMC sentences with a time) in the NMEA log");
+  const NmeaChecksum check = CheckNmeaChecksum(trimmed);
+  if (check == NmeaChecksum::kBad) {
+    ++report->bad_checksums;
+    return false;
   }
-  // ---- times: the sentences of a type that occur M > 1 times in one epoch are spread evenly over it
-  {
-    std::vector<double> durations;
-    for (std::size_t k = 1; k < epochs.size(); ++k) durations.push_back(epochs[k] - epochs[k - 1]);
-    std::nth_element(durations.begin(), durations.begin() + static_cast<std::ptrdiff_t>(durations.size() / 2),
-                     durations.end());
-    const double typical = durations[durations.size() / 2];
-    std::map<std::pair<int, std::string>, int> count, seen;
-    for (const Sentence& s : sentences) ++count[{s.epoch, s.type}];
-    for (Sentence& s : sentences) {
-      const auto key = std::make_pair(s.epoch, s.type);
-      const int m = seen[key]++;
-      const int total = count[key];
-      const std::size_t e = static_cast<std::size_t>(s.epoch);
-      const double duration = e + 1 < epochs.size() ? epochs[e + 1] - epochs[e] : typical;
-      s.time = epochs[e] + (total > 1 ? duration * m / total : 0.0);
+  if (check == NmeaChecksum::kMissing) ++report->missing_checksums;
+  const auto star = trimmed.find('*', start);
+  const std::string body = trimmed.substr(start + 1, star == std::string::npos ? std::string::npos : star - start - 1);
+  Sentence& s = *out;
+  s.fields = Split(body, ',');
+  s.line = line_no;
+  ++report->rows_read;
+  const std::string address = Trim(s.fields[0]);
+  if (address.size() != 5 || address[0] == 'P') {
+    ++report->unused_sentences;
+    return false;
+  }
+  s.type = address.substr(2);
+  if (std::find(std::begin(kReadSentences), std::end(kReadSentences), s.type) == std::end(kReadSentences)) {
+    ++report->unused_sentences;
+    return false;
+  }
+  return true;
+}
+
+// A GGA/RMC time starts a new epoch; the day rolls over when the time falls back by more than 12 h. False for a
+// time going backwards (the sentence is skipped).
+bool AdvanceEpoch(const Sentence& s, NmeaLog* log, ImportReport* report) {
+  double utc = 0;
+  if (!ParseUtc(FieldText(s, 1), &utc)) return true;
+  if (!std::isfinite(log->first_time)) {
+    log->first_time = utc;
+    if (s.type == "RMC") log->first_date = FieldText(s, 9);
+  }
+  if (log->first_date.empty() && s.type == "RMC" && log->epochs.size() <= 1) log->first_date = FieldText(s, 9);
+  double time = utc + log->day_offset - log->first_time;
+  if (!log->epochs.empty() && time < log->epochs.back() - 43200.0) {  // past midnight
+    log->day_offset += 86400.0;
+    time += 86400.0;
+  }
+  if (log->epochs.empty() || time > log->epochs.back() + 1e-9) {
+    log->epochs.push_back(time);
+  } else if (time < log->epochs.back() - 1e-9) {
+    ++log->time_backwards;
+    ++report->invalid_sentences;
+    return false;
+  }
+  return true;
+}
+
+NmeaLog ReadSentences(const std::string& text, ImportReport* report) {
+  NmeaLog log;
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string trimmed = Trim(line);
+    if (trimmed.empty()) {
+      ++report->empty_rows_skipped;
+      continue;
     }
+    Sentence s;
+    if (!ParseSentenceLine(trimmed, line_no, &log, report, &s)) continue;
+    if ((s.type == "GGA" || s.type == "RMC") && !AdvanceEpoch(s, &log, report)) continue;
+    s.epoch = static_cast<int>(log.epochs.size()) - 1;
+    if (s.epoch < 0) {
+      ++log.before_first_time;
+      continue;
+    }
+    log.sentences.push_back(std::move(s));
+  }
+  return log;
+}
+
+// Times: the sentences of a type that occur M > 1 times in one epoch are spread evenly over it (the last epoch
+// taken as long as the median one).
+void SpreadTimes(NmeaLog* log) {
+  const std::vector<double>& epochs = log->epochs;
+  std::vector<double> durations;
+  for (std::size_t k = 1; k < epochs.size(); ++k) durations.push_back(epochs[k] - epochs[k - 1]);
+  std::nth_element(durations.begin(), durations.begin() + static_cast<std::ptrdiff_t>(durations.size() / 2),
+                   durations.end());
+  const double typical = durations[durations.size() / 2];
+  std::map<std::pair<int, std::string>, int> count, seen;
+  for (const Sentence& s : log->sentences) ++count[{s.epoch, s.type}];
+  for (Sentence& s : log->sentences) {
+    const auto key = std::make_pair(s.epoch, s.type);
+    const int m = seen[key]++;
+    const int total = count[key];
+    const std::size_t e = static_cast<std::size_t>(s.epoch);
+    const double duration = e + 1 < epochs.size() ? epochs[e + 1] - epochs[e] : typical;
+    s.time = epochs[e] + (total > 1 ? duration * m / total : 0.0);
+  }
+}
+
+// A wind reading: the angle it comes from (relative to the bow, or true) and its speed.
+struct Wind {
+  double time, angle_deg, speed_mps;
+};
+
+// Pass 2 of the import: the raw series of every quantity, one method per sentence type. A method returns false
+// for a sentence whose fields are not valid (counted as invalid).
+class SentenceParser {
+ public:
+  SentenceParser(bool have_gga, ImportReport* report) : have_gga_(have_gga), report_(report) {}
+
+  void Parse(const Sentence& s) {
+    ++report_->sentences[s.type];
+    bool valid = true;
+    if (s.type == "GGA" || (s.type == "RMC" && !have_gga_)) {
+      valid = Fix(s);
+    } else if (s.type == "HDT" || s.type == "THS") {
+      valid = Heading(s);
+    } else if (s.type == "ROT") {
+      valid = RateOfTurn(s);
+    } else if (s.type == "RSA") {
+      valid = Rudder(s);
+    } else if (s.type == "VTG") {
+      valid = CourseOverGround(s);
+    } else if (s.type == "VBW") {
+      valid = GroundSpeeds(s);
+    } else if (s.type == "RPM") {
+      valid = Revolutions(s);
+    } else if (s.type == "VDR") {
+      valid = Current(s);
+    } else if (s.type == "MWD") {
+      valid = WindDirection(s);
+    } else if (s.type == "MWV") {
+      valid = WindSpeedAngle(s);
+    }
+    if (!valid) ++report_->invalid_sentences;
   }
 
-  // ---- pass 2: raw series
   std::vector<double> fix_t, fix_lat, fix_lon;
-  const bool have_gga = std::any_of(sentences.begin(), sentences.end(), [](const Sentence& s) { return s.type == "GGA"; });
   Series heading_deg, rot_degps, rudder_deg, vtg_n, vtg_e, vbw_u, vbw_v, rpm_rps, current_speed, current_dir;
   Series mwd_speed, mwd_dir;
-  struct Wind {
-    double time, angle_deg, speed_mps;
-  };
   std::vector<Wind> wind_relative, wind_theoretical;
   std::string rpm_shaft;
   bool several_shafts = false;
-  auto invalid = [&]() { ++report->invalid_sentences; };
-  for (const Sentence& s : sentences) {
-    ++report->sentences[s.type];
+
+ private:
+  // GGA (quality > 0), or RMC (status A) when the log has no GGA.
+  bool Fix(const Sentence& s) {
     double a = 0, b = 0;
-    if (s.type == "GGA" || (s.type == "RMC" && !have_gga)) {
-      const bool gga = s.type == "GGA";
-      double quality = 0;
-      const bool valid = gga ? (Field(s, 6, &quality) && quality > 0) : FieldText(s, 2) == "A";
-      const std::size_t f = gga ? 2 : 3;
-      if (!valid || !ParseLatLon(FieldText(s, f), FieldText(s, f + 1), true, &a) ||
-          !ParseLatLon(FieldText(s, f + 2), FieldText(s, f + 3), false, &b)) {
-        invalid();
-        continue;
-      }
-      if (!fix_t.empty() && s.time <= fix_t.back()) continue;  // a second fix of the same instant
-      fix_t.push_back(s.time);
-      fix_lat.push_back(a);
-      fix_lon.push_back(b);
-    } else if (s.type == "HDT" || s.type == "THS") {
-      if (!Field(s, 1, &a) || (s.type == "THS" && FieldText(s, 2) == "V")) {
-        invalid();
-        continue;
-      }
-      heading_deg.Add(s.time, a);
-    } else if (s.type == "ROT") {
-      if (!Field(s, 1, &a) || FieldText(s, 2) != "A") {
-        invalid();
-        continue;
-      }
-      rot_degps.Add(s.time, a / 60.0);  // deg/min, "-" = bow turns to port
-    } else if (s.type == "RSA") {
-      const bool starboard = Field(s, 1, &a) && FieldText(s, 2) == "A";
-      const bool port = Field(s, 3, &b) && FieldText(s, 4) == "A";
-      if (!starboard && !port) {
-        invalid();
-        continue;
-      }
-      // "-" = turn to port, so + = starboard as shipfit's delta; twin rudders averaged.
-      rudder_deg.Add(s.time, starboard && port ? 0.5 * (a + b) : (starboard ? a : b));
-    } else if (s.type == "VTG") {
-      double sog = 0;
-      const std::string mode = FieldText(s, 9);
-      if (mode == "N") {
-        invalid();
-        continue;
-      }
-      if (Field(s, 5, &sog)) {
-        sog *= kKnot;
-      } else if (Field(s, 7, &sog)) {
-        sog /= 3.6;
-      } else {
-        invalid();
-        continue;
-      }
-      double cog = 0;
-      if (!Field(s, 1, &cog)) {
-        if (sog != 0.0) {
-          invalid();
-          continue;
-        }
-      }
-      vtg_n.Add(s.time, sog * std::cos(DegToRad(cog)));
-      vtg_e.Add(s.time, sog * std::sin(DegToRad(cog)));
-    } else if (s.type == "VBW") {
-      if (!Field(s, 4, &a) || !Field(s, 5, &b) || FieldText(s, 6) != "A") {
-        invalid();
-        continue;
-      }
-      vbw_u.Add(s.time, a * kKnot);
-      vbw_v.Add(s.time, b * kKnot);  // transverse ground speed, "-" = port
-    } else if (s.type == "RPM") {
-      const std::string shaft = FieldText(s, 1) + FieldText(s, 2);
-      if (!Field(s, 3, &a) || FieldText(s, 5) != "A") {
-        invalid();
-        continue;
-      }
-      if (rpm_shaft.empty()) rpm_shaft = shaft;
-      if (shaft != rpm_shaft) {
-        several_shafts = true;
-        continue;
-      }
-      rpm_rps.Add(s.time, a / 60.0);
-    } else if (s.type == "VDR") {
-      if (!Field(s, 1, &a) || !Field(s, 5, &b)) {
-        invalid();
-        continue;
-      }
-      current_dir.Add(s.time, a);
-      current_speed.Add(s.time, b * kKnot);
-    } else if (s.type == "MWV" || s.type == "MWD") {
-      double speed = 0;
-      if (s.type == "MWD") {
-        if (!Field(s, 1, &a)) {
-          invalid();
-          continue;
-        }
-        if (Field(s, 7, &speed)) {
-        } else if (Field(s, 5, &speed)) {
-          speed *= kKnot;
-        } else {
-          invalid();
-          continue;
-        }
-        mwd_dir.Add(s.time, a);
-        mwd_speed.Add(s.time, speed);
-        continue;
-      }
-      const std::string reference = FieldText(s, 2), unit = FieldText(s, 4);
-      if (!Field(s, 1, &a) || !Field(s, 3, &speed) || FieldText(s, 5) != "A" || (reference != "R" && reference != "T")) {
-        invalid();
-        continue;
-      }
-      if (unit == "K") {
-        speed /= 3.6;
-      } else if (unit == "N") {
-        speed *= kKnot;
-      } else if (unit == "S") {
-        speed *= 0.44704;
-      } else if (unit != "M") {
-        invalid();
-        continue;
-      }
-      (reference == "R" ? wind_relative : wind_theoretical).push_back({s.time, a, speed});
+    const bool gga = s.type == "GGA";
+    double quality = 0;
+    const bool valid = gga ? (Field(s, 6, &quality) && quality > 0) : FieldText(s, 2) == "A";
+    const std::size_t f = gga ? 2 : 3;
+    if (!valid || !ParseLatLon(FieldText(s, f), FieldText(s, f + 1), true, &a) ||
+        !ParseLatLon(FieldText(s, f + 2), FieldText(s, f + 3), false, &b)) {
+      return false;
     }
+    if (!fix_t.empty() && s.time <= fix_t.back()) return true;  // a second fix of the same instant
+    fix_t.push_back(s.time);
+    fix_lat.push_back(a);
+    fix_lon.push_back(b);
+    return true;
   }
-  if (fix_t.size() < 2) throw InputError(path + ": fewer than two valid position fixes (GGA or RMC) in the NMEA log");
 
-  // ---- positions in the local frame, freezes on the raw fixes
-  double lat0 = fix_lat.front(), lon0 = fix_lon.front();
+  bool Heading(const Sentence& s) {
+    double a = 0;
+    if (!Field(s, 1, &a) || (s.type == "THS" && FieldText(s, 2) == "V")) return false;
+    heading_deg.Add(s.time, a);
+    return true;
+  }
+
+  bool RateOfTurn(const Sentence& s) {
+    double a = 0;
+    if (!Field(s, 1, &a) || FieldText(s, 2) != "A") return false;
+    rot_degps.Add(s.time, a / 60.0);  // deg/min, "-" = bow turns to port
+    return true;
+  }
+
+  bool Rudder(const Sentence& s) {
+    double a = 0, b = 0;
+    const bool starboard = Field(s, 1, &a) && FieldText(s, 2) == "A";
+    const bool port = Field(s, 3, &b) && FieldText(s, 4) == "A";
+    if (!starboard && !port) return false;
+    // "-" = turn to port, so + = starboard as shipfit's delta; twin rudders averaged.
+    rudder_deg.Add(s.time, starboard && port ? 0.5 * (a + b) : (starboard ? a : b));
+    return true;
+  }
+
+  // Speed over ground in knots (else km/h); the course may be empty when the ship is at rest.
+  bool CourseOverGround(const Sentence& s) {
+    double sog = 0;
+    const std::string mode = FieldText(s, 9);
+    if (mode == "N") return false;
+    if (Field(s, 5, &sog)) {
+      sog *= kKnot;
+    } else if (Field(s, 7, &sog)) {
+      sog /= 3.6;
+    } else {
+      return false;
+    }
+    double cog = 0;
+    if (!Field(s, 1, &cog)) {
+      if (sog != 0.0) return false;
+    }
+    vtg_n.Add(s.time, sog * std::cos(DegToRad(cog)));
+    vtg_e.Add(s.time, sog * std::sin(DegToRad(cog)));
+    return true;
+  }
+
+  bool GroundSpeeds(const Sentence& s) {
+    double a = 0, b = 0;
+    if (!Field(s, 4, &a) || !Field(s, 5, &b) || FieldText(s, 6) != "A") return false;
+    vbw_u.Add(s.time, a * kKnot);
+    vbw_v.Add(s.time, b * kKnot);  // transverse ground speed, "-" = port
+    return true;
+  }
+
+  // Only the first shaft seen is imported.
+  bool Revolutions(const Sentence& s) {
+    double a = 0;
+    const std::string shaft = FieldText(s, 1) + FieldText(s, 2);
+    if (!Field(s, 3, &a) || FieldText(s, 5) != "A") return false;
+    if (rpm_shaft.empty()) rpm_shaft = shaft;
+    if (shaft != rpm_shaft) {
+      several_shafts = true;
+      return true;
+    }
+    rpm_rps.Add(s.time, a / 60.0);
+    return true;
+  }
+
+  bool Current(const Sentence& s) {
+    double a = 0, b = 0;
+    if (!Field(s, 1, &a) || !Field(s, 5, &b)) return false;
+    current_dir.Add(s.time, a);
+    current_speed.Add(s.time, b * kKnot);
+    return true;
+  }
+
+  // MWD: true direction, speed in m/s (else knots).
+  bool WindDirection(const Sentence& s) {
+    double a = 0, speed = 0;
+    if (!Field(s, 1, &a)) return false;
+    if (Field(s, 7, &speed)) {
+    } else if (Field(s, 5, &speed)) {
+      speed *= kKnot;
+    } else {
+      return false;
+    }
+    mwd_dir.Add(s.time, a);
+    mwd_speed.Add(s.time, speed);
+    return true;
+  }
+
+  // MWV: relative (R) or theoretical (T) angle from the bow, speed in km/h, knots, statute mph or m/s.
+  bool WindSpeedAngle(const Sentence& s) {
+    double a = 0, speed = 0;
+    const std::string reference = FieldText(s, 2), unit = FieldText(s, 4);
+    if (!Field(s, 1, &a) || !Field(s, 3, &speed) || FieldText(s, 5) != "A" || (reference != "R" && reference != "T")) {
+      return false;
+    }
+    if (unit == "K") {
+      speed /= 3.6;
+    } else if (unit == "N") {
+      speed *= kKnot;
+    } else if (unit == "S") {
+      speed *= 0.44704;
+    } else if (unit != "M") {
+      return false;
+    }
+    (reference == "R" ? wind_relative : wind_theoretical).push_back({s.time, a, speed});
+    return true;
+  }
+
+  bool have_gga_;
+  ImportReport* report_;
+};
+
+// The fixes in the local frame (at --origin, else at the first fix), with the GNSS freezes on the raw fixes.
+struct LocalFixes {
+  double lat0 = kNaN, lon0 = kNaN;
+  std::vector<double> fx, fy;  // north, east
+  std::vector<bool> frozen;
+};
+
+LocalFixes ProjectFixes(const SentenceParser& raw, const ImportOptions& options, ImportReport* report) {
+  LocalFixes out;
+  out.lat0 = raw.fix_lat.front(), out.lon0 = raw.fix_lon.front();
   if (options.origin) {
-    lat0 = options.origin->first;
-    lon0 = options.origin->second;
+    out.lat0 = options.origin->first;
+    out.lon0 = options.origin->second;
   }
-  const LocalFrame frame(lat0, lon0);
-  std::vector<double> fx(fix_t.size()), fy(fix_t.size());
-  for (std::size_t i = 0; i < fix_t.size(); ++i) frame.ToNorthEast(fix_lat[i], fix_lon[i], &fx[i], &fy[i]);
-  const std::vector<bool> frozen =
-      DetectGnssFreezes(fx, fy, options.freeze_jump_factor, options.freeze_min_jump_m, &report->freezes);
+  const LocalFrame frame(out.lat0, out.lon0);
+  const std::vector<double>& fix_t = raw.fix_t;
+  out.fx.resize(fix_t.size());
+  out.fy.resize(fix_t.size());
+  for (std::size_t i = 0; i < fix_t.size(); ++i) {
+    frame.ToNorthEast(raw.fix_lat[i], raw.fix_lon[i], &out.fx[i], &out.fy[i]);
+  }
+  out.frozen = DetectGnssFreezes(out.fx, out.fy, options.freeze_jump_factor, options.freeze_min_jump_m,
+                                 &report->freezes);
+  return out;
+}
 
-  // ---- the grid
+// The output grid from the first to the last fix at --rate, else at the fixes' median interval (to the ms).
+std::vector<double> NmeaGrid(const std::string& path, const std::vector<double>& fix_t, const ImportOptions& options,
+                             double* dt_out) {
   double dt = 0.0;
   if (options.rate_hz > 0) {
     dt = 1.0 / options.rate_hz;
@@ -512,12 +584,21 @@ Trajectory ImportNmeaText(const std::string& path, const std::string& text, cons
     grid.push_back(time);
   }
   if (grid.size() < 2) throw InputError(path + ": the fixes span less than one sample at the rate asked");
-  const std::size_t n = grid.size();
+  *dt_out = dt;
+  return grid;
+}
 
-  Trajectory traj;
-  traj.t = grid;
-  traj.weight.assign(n, 1.0);
+// x, y on the grid, interpolated between fixes not further apart than the gap; samples from frozen fixes (and
+// --freeze-margin after them) get weight 0.
+void GridPositions(const std::vector<double>& fix_t, const LocalFixes& fixes, const ImportOptions& options,
+                   Trajectory* traj) {
+  const std::vector<double>& grid = traj->t;
+  const std::size_t n = grid.size();
+  traj->weight.assign(n, 1.0);
   const double fix_gap = options.max_gap_s > 0 ? options.max_gap_s : 3.0 * MedianInterval(fix_t) + 1e-9;
+  const std::vector<double>& fx = fixes.fx;
+  const std::vector<double>& fy = fixes.fy;
+  const std::vector<bool>& frozen = fixes.frozen;
   std::vector<double> x(n, kNaN), y(n, kNaN);
   for (std::size_t k = 0; k < n; ++k) {
     const double time = grid[k];
@@ -527,105 +608,145 @@ Trajectory ImportNmeaText(const std::string& path, const std::string& text, cons
     if (std::abs(time - fix_t[i]) <= 1e-9) {
       x[k] = fx[i];
       y[k] = fy[i];
-      if (frozen[i]) traj.weight[k] = 0.0;
+      if (frozen[i]) traj->weight[k] = 0.0;
       continue;
     }
     if (i + 1 >= fix_t.size() || fix_t[i + 1] - fix_t[i] > fix_gap) continue;
     const double w = (time - fix_t[i]) / (fix_t[i + 1] - fix_t[i]);
     x[k] = fx[i] + w * (fx[i + 1] - fx[i]);
     y[k] = fy[i] + w * (fy[i + 1] - fy[i]);
-    if (frozen[i] || frozen[i + 1]) traj.weight[k] = 0.0;
+    if (frozen[i] || frozen[i + 1]) traj->weight[k] = 0.0;
   }
   if (options.freeze_margin > 0) {
-    const std::vector<double> w = traj.weight;
+    const std::vector<double> w = traj->weight;
     for (std::size_t k = 0; k < n; ++k) {
       if (w[k] != 0.0) continue;
-      for (std::size_t j = k; j < n && j <= k + static_cast<std::size_t>(options.freeze_margin); ++j) traj.weight[j] = 0.0;
+      for (std::size_t j = k; j < n && j <= k + static_cast<std::size_t>(options.freeze_margin); ++j) {
+        traj->weight[j] = 0.0;
+      }
     }
   }
-  traj[Channel::kX] = x;
-  traj[Channel::kY] = y;
+  (*traj)[Channel::kX] = x;
+  (*traj)[Channel::kY] = y;
+}
 
-  // ---- heading and velocities
-  const Series heading = UnwrappedDegrees(heading_deg);
-  const double heading_gap = GapFor(heading, options);
-  auto heading_at = [&](double time) { return Interpolate(heading, time, heading_gap); };
-  std::string velocity = options.velocity;
-  if (velocity != "auto" && velocity != "track" && velocity != "vtg" && velocity != "vbw") {
-    throw InputError("--velocity '" + velocity + "': expected auto, track, vtg or vbw");
-  }
-  if (velocity == "auto") velocity = vbw_u.empty() ? "track" : "vbw";
-  if (velocity == "vbw" && vbw_u.empty()) throw InputError(path + ": --velocity vbw: the log has no valid VBW sentence");
-  if (velocity == "vtg" && vtg_n.empty()) throw InputError(path + ": --velocity vtg: the log has no valid VTG sentence");
-  const double vbw_gap = GapFor(vbw_u, options), vtg_gap = GapFor(vtg_n, options);
-  // The ship's velocity over ground, north and east, at a time.
-  auto ground_velocity = [&](double time, double* vn, double* ve) -> bool {
-    if (velocity == "track") {
-      return TrackVelocity(fix_t, fx, fy, frozen, time, options.smoothing_s, vn, ve);
+// The heading and the ship's velocity over ground (north, east) at any time, from the source --velocity chose:
+// the fixes ("track"), VTG, or VBW rotated by the heading.
+class Kinematics {
+ public:
+  Kinematics(const std::string& path, const SentenceParser& raw, const LocalFixes& fixes, const ImportOptions& options)
+      : raw_(raw), fixes_(fixes), options_(options), heading_(UnwrappedDegrees(raw.heading_deg)) {
+    heading_gap_ = GapFor(heading_, options);
+    velocity_ = options.velocity;
+    if (velocity_ != "auto" && velocity_ != "track" && velocity_ != "vtg" && velocity_ != "vbw") {
+      throw InputError("--velocity '" + velocity_ + "': expected auto, track, vtg or vbw");
     }
-    if (velocity == "vtg") {
-      *vn = Interpolate(vtg_n, time, vtg_gap);
-      *ve = Interpolate(vtg_e, time, vtg_gap);
+    if (velocity_ == "auto") velocity_ = raw.vbw_u.empty() ? "track" : "vbw";
+    if (velocity_ == "vbw" && raw.vbw_u.empty()) {
+      throw InputError(path + ": --velocity vbw: the log has no valid VBW sentence");
+    }
+    if (velocity_ == "vtg" && raw.vtg_n.empty()) {
+      throw InputError(path + ": --velocity vtg: the log has no valid VTG sentence");
+    }
+    vbw_gap_ = GapFor(raw.vbw_u, options), vtg_gap_ = GapFor(raw.vtg_n, options);
+  }
+
+  bool has_heading() const { return !heading_.empty(); }
+  const std::string& velocity() const { return velocity_; }
+  double HeadingAt(double time) const { return Interpolate(heading_, time, heading_gap_); }
+  double VbwU(double time) const { return Interpolate(raw_.vbw_u, time, vbw_gap_); }
+  double VbwV(double time) const { return Interpolate(raw_.vbw_v, time, vbw_gap_); }
+
+  bool GroundVelocity(double time, double* vn, double* ve) const {
+    if (velocity_ == "track") {
+      return TrackVelocity(raw_.fix_t, fixes_.fx, fixes_.fy, fixes_.frozen, time, options_.smoothing_s, vn, ve);
+    }
+    if (velocity_ == "vtg") {
+      *vn = Interpolate(raw_.vtg_n, time, vtg_gap_);
+      *ve = Interpolate(raw_.vtg_e, time, vtg_gap_);
       return std::isfinite(*vn) && std::isfinite(*ve);
     }
-    const double u = Interpolate(vbw_u, time, vbw_gap), v = Interpolate(vbw_v, time, vbw_gap);
-    const double psi = DegToRad(heading_at(time));
+    const double u = VbwU(time), v = VbwV(time);
+    const double psi = DegToRad(HeadingAt(time));
     *vn = u * std::cos(psi) - v * std::sin(psi);
     *ve = u * std::sin(psi) + v * std::cos(psi);
     return std::isfinite(*vn) && std::isfinite(*ve);
-  };
-  if (!heading.empty()) {
-    std::vector<double> psi(n), u(n, kNaN), v(n, kNaN);
-    for (std::size_t k = 0; k < n; ++k) {
-      psi[k] = DegToRad(heading_at(grid[k]));
-      if (velocity == "vbw") {
-        u[k] = Interpolate(vbw_u, grid[k], vbw_gap);
-        v[k] = Interpolate(vbw_v, grid[k], vbw_gap);
-        continue;
-      }
-      double vn = 0, ve = 0;
-      if (ground_velocity(grid[k], &vn, &ve) && std::isfinite(psi[k])) {
-        u[k] = vn * std::cos(psi[k]) + ve * std::sin(psi[k]);
-        v[k] = -vn * std::sin(psi[k]) + ve * std::cos(psi[k]);
-      }
-    }
-    traj[Channel::kPsi] = psi;
-    traj[Channel::kU] = u;
-    traj[Channel::kV] = v;
-    traj.comments.push_back(
-        "velocity: " + (velocity == "track" ? "from the fixes (local quadratic over +-" + FormatDouble(options.smoothing_s) +
-                                                  " s, frozen fixes left out), rotated by the heading"
-                                            : velocity == "vtg" ? std::string("VTG speed and course over ground, rotated by the heading")
-                                                                : std::string("VBW ground speeds")));
-  } else {
-    report->notes.push_back("no heading (HDT/THS): psi, u and v are absent");
   }
-  auto resample = [&](const Series& s, double scale) {
-    std::vector<double> out(n, kNaN);
-    const double gap = GapFor(s, options);
-    for (std::size_t k = 0; k < n; ++k) out[k] = Interpolate(s, grid[k], gap) * scale;
-    return out;
-  };
-  auto resample_direction = [&](const Series& s) {
-    const Series unwrapped = UnwrappedDegrees(s);
-    std::vector<double> out = resample(unwrapped, 1.0);
-    for (double& d : out) d = Wrap360(d);
-    return out;
-  };
-  if (!rot_degps.empty()) traj[Channel::kR] = resample(rot_degps, kDegToRad);
-  if (!rudder_deg.empty()) traj[Channel::kDelta] = resample(rudder_deg, kDegToRad);
-  if (!rpm_rps.empty()) traj.extra.push_back({"n_rps", resample(rpm_rps, 1.0)});
-  if (several_shafts) report->notes.push_back("RPM of several shafts: only shaft " + rpm_shaft + " is imported");
 
-  // ---- wind: relative (converted with heading and velocity over ground) > MWD > MWV true
-  Series wind_speed, wind_dir;
+ private:
+  const SentenceParser& raw_;
+  const LocalFixes& fixes_;
+  const ImportOptions& options_;
+  const Series heading_;
+  double heading_gap_ = 0.0, vbw_gap_ = 0.0, vtg_gap_ = 0.0;
+  std::string velocity_;
+};
+
+// psi, u and v on the grid (u, v in body axes), or a note when the log has no heading.
+void GridHeadingAndVelocity(const Kinematics& kin, const ImportOptions& options, Trajectory* traj,
+                            ImportReport* report) {
+  if (!kin.has_heading()) {
+    report->notes.push_back("no heading (HDT/THS): psi, u and v are absent");
+    return;
+  }
+  const std::vector<double>& grid = traj->t;
+  const std::size_t n = grid.size();
+  const std::string& velocity = kin.velocity();
+  std::vector<double> psi(n), u(n, kNaN), v(n, kNaN);
+  for (std::size_t k = 0; k < n; ++k) {
+    psi[k] = DegToRad(kin.HeadingAt(grid[k]));
+    if (velocity == "vbw") {
+      u[k] = kin.VbwU(grid[k]);
+      v[k] = kin.VbwV(grid[k]);
+      continue;
+    }
+    double vn = 0, ve = 0;
+    if (kin.GroundVelocity(grid[k], &vn, &ve) && std::isfinite(psi[k])) {
+      u[k] = vn * std::cos(psi[k]) + ve * std::sin(psi[k]);
+      v[k] = -vn * std::sin(psi[k]) + ve * std::cos(psi[k]);
+    }
+  }
+  (*traj)[Channel::kPsi] = psi;
+  (*traj)[Channel::kU] = u;
+  (*traj)[Channel::kV] = v;
+  std::string source = "VBW ground speeds";
+  if (velocity == "track") {
+    source = "from the fixes (local quadratic over +-" + FormatDouble(options.smoothing_s) +
+             " s, frozen fixes left out), rotated by the heading";
+  } else if (velocity == "vtg") {
+    source = "VTG speed and course over ground, rotated by the heading";
+  }
+  traj->comments.push_back("velocity: " + source);
+}
+
+// A series interpolated onto the grid (NaN across its gaps) and scaled.
+std::vector<double> Resample(const Series& s, const std::vector<double>& grid, const ImportOptions& options,
+                             double scale) {
+  std::vector<double> out(grid.size(), kNaN);
+  const double gap = GapFor(s, options);
+  for (std::size_t k = 0; k < grid.size(); ++k) out[k] = Interpolate(s, grid[k], gap) * scale;
+  return out;
+}
+
+// A direction in degrees onto the grid: interpolated unwrapped, then wrapped to [0, 360).
+std::vector<double> ResampleDirection(const Series& s, const std::vector<double>& grid, const ImportOptions& options) {
+  const Series unwrapped = UnwrappedDegrees(s);
+  std::vector<double> out = Resample(unwrapped, grid, options, 1.0);
+  for (double& d : out) d = Wrap360(d);
+  return out;
+}
+
+// The true wind over ground, from the best source: relative MWV (converted with the heading and the velocity
+// over ground), else MWD, else true MWV (angle from the bow plus the heading). Returns the source, empty for none.
+std::string TrueWind(const SentenceParser& raw, const Kinematics& kin, Series* wind_speed, Series* wind_dir,
+                     ImportReport* report) {
   std::string wind_from;
-  if (!wind_relative.empty() && !heading.empty()) {
+  if (!raw.wind_relative.empty() && kin.has_heading()) {
     int skipped = 0;
-    for (const Wind& w : wind_relative) {
+    for (const Wind& w : raw.wind_relative) {
       double vn = 0, ve = 0;
-      const double psi = DegToRad(heading_at(w.time));
-      if (!std::isfinite(psi) || !ground_velocity(w.time, &vn, &ve)) {
+      const double psi = DegToRad(kin.HeadingAt(w.time));
+      if (!std::isfinite(psi) || !kin.GroundVelocity(w.time, &vn, &ve)) {
         ++skipped;
         continue;
       }
@@ -634,8 +755,8 @@ Trajectory ImportNmeaText(const std::string& path, const std::string& text, cons
       const double va = -w.speed_mps * std::sin(DegToRad(w.angle_deg));
       const double wn = std::cos(psi) * ua - std::sin(psi) * va + vn;
       const double we = std::sin(psi) * ua + std::cos(psi) * va + ve;
-      wind_speed.Add(w.time, std::hypot(wn, we));
-      wind_dir.Add(w.time, Wrap360(RadToDeg(std::atan2(-we, -wn))));
+      wind_speed->Add(w.time, std::hypot(wn, we));
+      wind_dir->Add(w.time, Wrap360(RadToDeg(std::atan2(-we, -wn))));
     }
     wind_from = "MWV relative, converted to true over ground with the heading and the velocity over ground";
     if (skipped > 0) {
@@ -643,54 +764,106 @@ Trajectory ImportNmeaText(const std::string& path, const std::string& text, cons
                               " relative-wind sentences without heading or velocity at their time left out");
     }
   }
-  if (wind_speed.empty() && !mwd_speed.empty()) {
-    wind_speed = mwd_speed;
-    wind_dir = mwd_dir;
+  if (wind_speed->empty() && !raw.mwd_speed.empty()) {
+    *wind_speed = raw.mwd_speed;
+    *wind_dir = raw.mwd_dir;
     wind_from = "MWD";
   }
-  if (wind_speed.empty() && !wind_theoretical.empty()) {
-    if (heading.empty()) {
+  if (wind_speed->empty() && !raw.wind_theoretical.empty()) {
+    if (!kin.has_heading()) {
       report->notes.push_back("MWV true wind angles need a heading: wind not imported");
     } else {
-      for (const Wind& w : wind_theoretical) {
-        const double psi_deg = heading_at(w.time);
+      for (const Wind& w : raw.wind_theoretical) {
+        const double psi_deg = kin.HeadingAt(w.time);
         if (!std::isfinite(psi_deg)) continue;
-        wind_speed.Add(w.time, w.speed_mps);
-        wind_dir.Add(w.time, Wrap360(psi_deg + w.angle_deg));
+        wind_speed->Add(w.time, w.speed_mps);
+        wind_dir->Add(w.time, Wrap360(psi_deg + w.angle_deg));
       }
       wind_from = "MWV true (angle from the bow plus heading; speed as the instrument gives it)";
     }
   }
-  if (!wind_relative.empty() && heading.empty()) {
+  if (!raw.wind_relative.empty() && !kin.has_heading()) {
     report->notes.push_back("MWV relative wind needs a heading: not converted");
   }
-  if (!wind_speed.empty()) {
-    traj.extra.push_back({"wind_true_mps", resample(wind_speed, 1.0)});
-    traj.extra.push_back({"wind_true_dir_deg", resample_direction(wind_dir)});
-    traj.comments.push_back("wind: " + wind_from);
-  }
-  if (!current_speed.empty()) {
-    traj.extra.push_back({"current_mps", resample(current_speed, 1.0)});
-    traj.extra.push_back({"current_dir_deg", resample_direction(current_dir)});
-  }
+  return wind_from;
+}
 
-  // ---- comments and notes
-  const double t0 = first_time;
+// r, delta, n, wind and current on the grid, for those the log has.
+void GridOtherChannels(const SentenceParser& raw, const Kinematics& kin, const ImportOptions& options,
+                       Trajectory* traj, ImportReport* report) {
+  const std::vector<double>& grid = traj->t;
+  if (!raw.rot_degps.empty()) (*traj)[Channel::kR] = Resample(raw.rot_degps, grid, options, kDegToRad);
+  if (!raw.rudder_deg.empty()) (*traj)[Channel::kDelta] = Resample(raw.rudder_deg, grid, options, kDegToRad);
+  if (!raw.rpm_rps.empty()) traj->extra.push_back({"n_rps", Resample(raw.rpm_rps, grid, options, 1.0)});
+  if (raw.several_shafts) {
+    report->notes.push_back("RPM of several shafts: only shaft " + raw.rpm_shaft + " is imported");
+  }
+  Series wind_speed, wind_dir;
+  const std::string wind_from = TrueWind(raw, kin, &wind_speed, &wind_dir, report);
+  if (!wind_speed.empty()) {
+    traj->extra.push_back({"wind_true_mps", Resample(wind_speed, grid, options, 1.0)});
+    traj->extra.push_back({"wind_true_dir_deg", ResampleDirection(wind_dir, grid, options)});
+    traj->comments.push_back("wind: " + wind_from);
+  }
+  if (!raw.current_speed.empty()) {
+    traj->extra.push_back({"current_mps", Resample(raw.current_speed, grid, options, 1.0)});
+    traj->extra.push_back({"current_dir_deg", ResampleDirection(raw.current_dir, grid, options)});
+  }
+}
+
+// The comments that tie the record to the log (UTC of t = 0, origin, rate) and the notes on what was left out.
+void AddLogComments(const NmeaLog& log, const LocalFixes& fixes, double dt, Trajectory* traj, ImportReport* report) {
+  const double t0 = log.first_time;
   const int hh = static_cast<int>(t0 / 3600), mm = static_cast<int>((t0 - hh * 3600) / 60);
   char sec[16];
   std::snprintf(sec, sizeof(sec), "%06.3f", t0 - hh * 3600 - mm * 60);
   std::string utc = TwoDigits(hh) + ":" + TwoDigits(mm) + ":" + sec;
+  const std::string& first_date = log.first_date;
   if (first_date.size() == 6) {
     utc = "20" + first_date.substr(4, 2) + "-" + first_date.substr(2, 2) + "-" + first_date.substr(0, 2) + " " + utc;
   }
-  traj.comments.push_back("utc_at_t0: " + utc + " (t_s = seconds since the log's first GGA/RMC time)");
-  traj.comments.push_back("origin_lat_lon_deg: " + FormatDouble(lat0) + ", " + FormatDouble(lon0));
-  traj.comments.push_back("rate_hz: " + FormatDouble(1.0 / dt));
-  if (not_nmea_lines > 0) report->notes.push_back(std::to_string(not_nmea_lines) + " lines without a '$' sentence ignored");
-  if (before_first_time > 0) {
-    report->notes.push_back(std::to_string(before_first_time) + " sentences before the first UTC time left out");
+  traj->comments.push_back("utc_at_t0: " + utc + " (t_s = seconds since the log's first GGA/RMC time)");
+  traj->comments.push_back("origin_lat_lon_deg: " + FormatDouble(fixes.lat0) + ", " + FormatDouble(fixes.lon0));
+  traj->comments.push_back("rate_hz: " + FormatDouble(1.0 / dt));
+  if (log.not_nmea_lines > 0) {
+    report->notes.push_back(std::to_string(log.not_nmea_lines) + " lines without a '$' sentence ignored");
   }
-  if (time_backwards > 0) report->notes.push_back(std::to_string(time_backwards) + " GGA/RMC times going backwards skipped");
+  if (log.before_first_time > 0) {
+    report->notes.push_back(std::to_string(log.before_first_time) + " sentences before the first UTC time left out");
+  }
+  if (log.time_backwards > 0) {
+    report->notes.push_back(std::to_string(log.time_backwards) + " GGA/RMC times going backwards skipped");
+  }
+}
+
+}  // namespace
+
+Trajectory ImportNmeaText(const std::string& path, const std::string& text, const ImportOptions& options,
+                          ImportReport* report) {
+  report->format = "nmea";
+  NmeaLog log = ReadSentences(text, report);
+  if (log.epochs.size() < 2) {
+    throw InputError(path + ": fewer than two UTC times (GGA or RMC sentences with a time) in the NMEA log");
+  }
+  SpreadTimes(&log);
+
+  const bool have_gga =
+      std::any_of(log.sentences.begin(), log.sentences.end(), [](const Sentence& s) { return s.type == "GGA"; });
+  SentenceParser raw(have_gga, report);
+  for (const Sentence& s : log.sentences) raw.Parse(s);
+  if (raw.fix_t.size() < 2) {
+    throw InputError(path + ": fewer than two valid position fixes (GGA or RMC) in the NMEA log");
+  }
+
+  const LocalFixes fixes = ProjectFixes(raw, options, report);
+  double dt = 0.0;
+  Trajectory traj;
+  traj.t = NmeaGrid(path, raw.fix_t, options, &dt);
+  GridPositions(raw.fix_t, fixes, options, &traj);
+  const Kinematics kin(path, raw, fixes, options);
+  GridHeadingAndVelocity(kin, options, &traj, report);
+  GridOtherChannels(raw, kin, options, &traj, report);
+  AddLogComments(log, fixes, dt, &traj, report);
   return traj;
 }
 

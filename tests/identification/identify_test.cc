@@ -3,6 +3,7 @@
 #include "shipfit/identification/identify.h"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -87,6 +88,31 @@ TEST(Identify, RecoversPerturbedMarinerFromNoisyTrials) {
   EXPECT_NEAR(2.0 * summary.final_cost / summary.num_residuals, 1.0, 0.15);
 }
 
+// A converging fit reports kConvergence (FIT.json's "CONVERGENCE"), and FullReport() holds the
+// brief line, every free coefficient, the condition number and the trials.
+TEST(Identify, ConvergedFitHasTheConvergenceTerminationAndAFullReport) {
+  Mariner m;
+  std::vector<double> p;
+  IdentificationSummary summary;
+  ASSERT_TRUE(FitEight(m.model, PerturbedEight(m.model), 1, &p, &summary)) << summary.BriefReport();
+  EXPECT_EQ(summary.termination, IdentificationTermination::kConvergence);
+  EXPECT_EQ(EnumToString(kIdentificationTerminationTable, summary.termination), "CONVERGENCE");
+  const std::string brief = summary.BriefReport();
+  EXPECT_NE(brief.find("CONVERGENCE"), std::string::npos) << brief;
+  const std::string full = summary.FullReport();
+  EXPECT_EQ(full.rfind(brief, 0), 0u) << full;
+  for (const std::string& name : kEight) {
+    EXPECT_NE(full.find("  " + name + " "), std::string::npos) << name << "\n" << full;
+  }
+  ASSERT_GT(summary.condition_number, 1.0);
+  char condition[64];
+  std::snprintf(condition, sizeof(condition), "condition number %.4g", summary.condition_number);
+  EXPECT_NE(full.find(condition), std::string::npos) << condition << "\n" << full;
+  EXPECT_NE(full.find("turn:35"), std::string::npos) << full;
+  EXPECT_NE(full.find("zigzag:20/20"), std::string::npos) << full;
+  EXPECT_NE(full.find("weakest combination"), std::string::npos) << full;
+}
+
 }  // namespace
 }  // namespace shipfit
 
@@ -113,9 +139,36 @@ TEST(Identify, CostFunctionsPassGradientChecks) {
     std::vector<double> p = m.model.parameters();
     IdentificationSummary summary;
     Identify(m.model, trials, config, options, &p, &summary);
-    EXPECT_NE(summary.termination, "FAILURE") << summary.message.substr(0, 3000);
+    EXPECT_NE(summary.termination, IdentificationTermination::kFailure) << summary.message.substr(0, 3000);
     EXPECT_TRUE(summary.usable) << summary.message;
   }
+}
+
+// IdentificationOptions::solver reaches Ceres: loose tolerances stop the same fit earlier.
+TEST(Identify, SolverSettingsReachTheSolver) {
+  Mariner m;
+  std::vector<double> truth = m.model.parameters();
+  truth[static_cast<std::size_t>(m.model.IndexOf("Nr"))] *= 0.9;
+  const std::vector<Trial> trials = {SyntheticTrial(m.model, truth, "zigzag:20/20", 120, kNoise, 3)};
+  FitConfig config;
+  config.free = {"Yv", "Nr", "Nd"};
+  auto fit = [&](const SolverSettings& solver, IdentificationSummary* summary) {
+    IdentificationOptions options;
+    options.verbose = false;
+    options.shooting = ShootingType::kSingle;
+    options.solver = solver;
+    std::vector<double> p = m.model.parameters();
+    Identify(m.model, trials, config, options, &p, summary);
+  };
+  IdentificationSummary tight, loose;
+  fit(SolverSettings(), &tight);
+  SolverSettings settings;
+  settings.function_tolerance = 0.5;
+  fit(settings, &loose);
+  EXPECT_EQ(tight.termination, IdentificationTermination::kConvergence) << tight.message;
+  EXPECT_EQ(loose.termination, IdentificationTermination::kConvergence) << loose.message;
+  EXPECT_LT(loose.iterations, tight.iterations);
+  EXPECT_GE(loose.final_cost, tight.final_cost);
 }
 
 // The common sea-trial case: DGPS positions and compass heading only.

@@ -120,7 +120,7 @@ TEST(IdentifyMmg, CostFunctionsPassGradientChecksForMmgParametersAndWindCoeffici
     for (const std::string& name : config.free) p[static_cast<std::size_t>(model.IndexOf(name))] *= 1.05;
     IdentificationSummary summary;
     Identify(model, trials, config, options, &p, &summary);
-    EXPECT_NE(summary.termination, "FAILURE") << summary.message;
+    EXPECT_NE(summary.termination, IdentificationTermination::kFailure) << summary.message;
     EXPECT_TRUE(summary.usable) << summary.message;
   }
 }

@@ -133,5 +133,83 @@ TEST(IntegratorOptions, RejectsBadSettings) {
   EXPECT_FALSE(o.IsValid(&why));
 }
 
+// Steps of an adaptive run of the oscillator over 20 s at tolerance 1e-7 (and the rejections).
+long OscillatorSteps(IntegratorOptions options, long* rejected = nullptr) {
+  const Oscillator osc;
+  Integrator<2, Oscillator> integ(options, osc, Vec2::Ones());
+  integ.Reset(0.0, Vec2(1.0, 0.0));
+  while (integ.t() < 20.0) {
+    if (!integ.Step(20.0)) {
+      ADD_FAILURE() << "integration stopped";
+      break;
+    }
+  }
+  if (rejected != nullptr) *rejected = integ.statistics().rejected;
+  return integ.statistics().steps;
+}
+
+IntegratorOptions Adaptive(IntegratorType type) {
+  IntegratorOptions o;
+  o.type = type;
+  o.tolerance = 1e-7;
+  return o;
+}
+
+TEST(StepControl, DefaultPolicyKeepsTheStepCountsOfTheFixedConstants) {
+  // The counts of the stepper before the policy was a struct (0.9 err^(-1/5) in [0.2, 5]).
+  long rejected = -1;
+  EXPECT_EQ(OscillatorSteps(Adaptive(IntegratorType::kDormandPrince), &rejected), 118);
+  EXPECT_EQ(rejected, 0);
+  EXPECT_EQ(OscillatorSteps(Adaptive(IntegratorType::kCashKarp), &rejected), 92);
+  EXPECT_EQ(rejected, 0);
+  const StepControl control;
+  EXPECT_EQ(control.safety, 0.9);
+  EXPECT_EQ(control.min_factor, 0.2);
+  EXPECT_EQ(control.max_factor, 5.0);
+  EXPECT_EQ(control.exponent, 0.2);
+}
+
+TEST(StepControl, ASmallerMaxStepGivesMoreSteps) {
+  IntegratorOptions o = Adaptive(IntegratorType::kDormandPrince);
+  const long free_steps = OscillatorSteps(o);
+  o.max_step = 0.1;
+  const long capped = OscillatorSteps(o);
+  EXPECT_GT(capped, free_steps);
+  EXPECT_GE(capped, 200);  // 20 s in steps of at most 0.1 s
+}
+
+TEST(StepControl, ALowerSafetyFactorGivesMoreSteps) {
+  IntegratorOptions o = Adaptive(IntegratorType::kDormandPrince);
+  const long default_steps = OscillatorSteps(o);
+  o.step_control.safety = 0.5;
+  const long cautious = OscillatorSteps(o);
+  EXPECT_GT(cautious, default_steps);
+  // Steps end at err ~ (0.5 / 0.9)^5 of the tolerance, so h shrinks by ~0.5 / 0.9.
+  EXPECT_GT(static_cast<double>(cautious), 1.5 * static_cast<double>(default_steps));
+}
+
+TEST(StepControl, ATighterGrowthBoundStillMeetsTheTolerance) {
+  IntegratorOptions o = Adaptive(IntegratorType::kDormandPrince);
+  o.step_control.max_factor = 1.5;
+  const Vec2 exact(std::cos(20.0), -std::sin(20.0));
+  const Vec2 x = Integrate<Oscillator, 2>(o, Oscillator(), Vec2(1.0, 0.0), 20.0);
+  EXPECT_LT((x - exact).norm(), 1e-5);
+}
+
+TEST(StepControl, BadPoliciesAreRejected) {
+  std::string why;
+  for (auto bad : {+[](StepControl* c) { c->safety = 0.0; }, +[](StepControl* c) { c->safety = 1.5; },
+                   +[](StepControl* c) { c->min_factor = 0.0; }, +[](StepControl* c) { c->max_factor = 0.5; },
+                   +[](StepControl* c) { c->exponent = 0.0; }, +[](StepControl* c) { c->min_relative_step = 0.0; }}) {
+    IntegratorOptions o;
+    bad(&o.step_control);
+    EXPECT_FALSE(o.IsValid(&why));
+    EXPECT_NE(why.find("step control"), std::string::npos) << why;
+    o.type = IntegratorType::kRk4;  // fixed steps do not use the policy
+    EXPECT_TRUE(o.IsValid(&why)) << why;
+  }
+  EXPECT_TRUE(IntegratorOptions().IsValid(&why));
+}
+
 }  // namespace
 }  // namespace shipfit

@@ -1,5 +1,5 @@
 # SVG figures read back with tinyxml2.
-shipfit_add_test(plotting_test SOURCES plotting_test.cc DEPS shipfit::plotting tinyxml2::tinyxml2)
+shipfit_add_test(plotting_test SOURCES plotting_test.cc DEPS shipfit::plotting shipfit::analysis tinyxml2::tinyxml2)
 
 # The example report rendered by headless Chromium (Debian package chromium; the PNG is decoded with
 # stb_image from libstb-dev). Both are installed by scripts/setup.sh; a missing Chromium fails the test.

@@ -247,7 +247,7 @@ TEST(ReliabilityCli, OtherCommandRanges) {
   // The help states the default thread count of the parallel commands.
   for (const char* cmd : {"sensitivity", "uncertainty"}) {
     const Result r = Shipfit(std::string(cmd) + " --help", dir);
-    EXPECT_NE(r.out.find("0 = all cores (default 1"), std::string::npos) << cmd << r.out;
+    EXPECT_NE(r.out.find("0 = all cores (the default)"), std::string::npos) << cmd << r.out;
   }
 }
 

@@ -42,18 +42,23 @@ void CheckZigzagRudder(const std::string& file, const Trajectory& trial, const M
 
 }  // namespace
 
-void RegisterCharacteristics(CLI::App* app, CharacteristicsArgs* args) {
-  CLI::App* cmd = app->add_subcommand("characteristics",
-                                      "Manoeuvre characteristics and IMO criteria of a measured trial (or a run CSV)");
-  cmd->add_option("--trial", args->trial, "Trial or run CSV")->required()->check(CLI::ExistingFile);
+void RegisterCharacteristics(CLI::App* cmd, CharacteristicsArgs* args) {
+  TrialOptions trial;
+  trial.help = "Trial or run CSV";
+  RegisterTrialOption(cmd, &args->trial, trial);
   cmd->add_option("--manoeuvre", args->manoeuvre, "turn:35 | zigzag:10/10 | pullout:35 | spiral ...")->required();
-  cmd->add_option("--ship", args->ship, "Database (FILE[#ID]) for L and U0");
+  ShipOptions ship;
+  ship.required = false;
+  ship.ship_help = "Database (FILE[#ID]) for L and U0";
+  ship.set_help = "";
+  ship.drift_correction = false;
+  RegisterShipOptions(cmd, args, ship);
   cmd->add_option("--length", args->length, "Length between perpendiculars L in m, in (0, 1000] (instead of --ship)")
       ->check(NumberRange(0.0, 1000.0, /*open_low=*/true, "m"));
   cmd->add_option("--speed", args->speed,
                   "Approach speed U0 in m/s, in (0, 100] (default: the ship's, or the first sample's u)")
       ->check(NumberRange(0.0, 100.0, /*open_low=*/true, "m/s"));
-  cmd->add_option("--summary", args->summary, "JSON to write");
+  RegisterSummaryOption(cmd, args, "JSON to write");
   cmd->add_option("--execute-time", args->execute_time,
                   "Time of the execute in the file's time in s (default: the file's '# execute_time_s:', else t = 0 "
                   "when in the record, else the first sample)");

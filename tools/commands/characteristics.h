@@ -7,20 +7,23 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 
 namespace shipfit::tools {
 
-struct CharacteristicsArgs {
+// ship (optional: L and U0; no --set); summary.
+struct CharacteristicsArgs : ShipArgs, OutputArgs {
   std::string trial;
   std::string manoeuvre;
   double length = 0.0;
   double speed = 0.0;
-  std::string ship;
-  std::string summary;
   double execute_time = std::numeric_limits<double>::quiet_NaN();  // --execute-time
 };
 
-void RegisterCharacteristics(CLI::App* app, CharacteristicsArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterCharacteristics(CLI::App* cmd, CharacteristicsArgs* args);
 int RunCharacteristics(const CharacteristicsArgs& args);
 
 }  // namespace shipfit::tools

@@ -11,9 +11,12 @@
 
 namespace shipfit::tools {
 
-void RegisterCheck(CLI::App* app, CheckArgs* args) {
-  CLI::App* cmd = app->add_subcommand("check", "Validate a coefficient database and print what is in it");
-  cmd->add_option("--ship", args->ship, "Database file (optionally #ship-id to show one ship)")->required();
+void RegisterCheck(CLI::App* cmd, CheckArgs* args) {
+  ShipOptions ship;
+  ship.ship_help = "Database file (optionally #ship-id to show one ship)";
+  ship.set_help = "";
+  ship.drift_correction = false;
+  RegisterShipOptions(cmd, args, ship);
   cmd->footer("Example:\n  shipfit check --ship coefficients/mariner.xml");
 }
 

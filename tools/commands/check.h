@@ -5,13 +5,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 namespace shipfit::tools {
 
-struct CheckArgs {
-  std::string ship;
-};
+// ship: the database file, optionally #ship-id to show one ship.
+struct CheckArgs : ShipArgs {};
 
-void RegisterCheck(CLI::App* app, CheckArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterCheck(CLI::App* cmd, CheckArgs* args);
 int RunCheck(const CheckArgs& args);
 
 }  // namespace shipfit::tools

@@ -8,15 +8,15 @@
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
-#include "shipfit/estimation/fill.h"
+#include "shipfit/workflows/verification.h"
 
 namespace shipfit::tools {
 
-void RegisterFill(CLI::App* app, FillArgs* args) {
-  CLI::App* cmd = app->add_subcommand(
-      "fill", "Complete an incomplete derivative set from the ship's particulars (empirical estimates)");
-  cmd->add_option("--ship", args->ship, "Database file, optionally #ship-id (default: the file's first ship)")
-      ->required();
+void RegisterFill(CLI::App* cmd, FillArgs* args) {
+  ShipOptions ship;
+  ship.set_help = "";  // --set follows --only: see below
+  ship.drift_correction = false;
+  RegisterShipOptions(cmd, args, ship);
   cmd->add_option("--method", args->method,
                   "Estimation method: clarke1983 (Abkowitz sets; hull: Clarke, Gedling & Hine 1983; rudder: lift "
                   "slope) | mmg (MMG sets: every MMG coefficient from the particulars). Default: the set's family "
@@ -37,7 +37,7 @@ void RegisterFill(CLI::App* app, FillArgs* args) {
                   "converted to the cubic form) | yoshimura2012 (Yoshimura & Masumoto 2012)")
       ->check(CLI::IsMember(EnumNames(kMmgNonlinearHullTable)))
       ->capture_default_str();
-  cmd->add_option("--out", args->out, "Database to write (the input database with the ship filled)")->required();
+  RegisterOutOption(cmd, args, "Database to write (the input database with the ship filled)", /*required=*/true);
   cmd->footer(
       "Example:\n  shipfit fill --ship coefficients/partial-example.xml#example-bare --method clarke1983 "
       "--out filled.xml\n  shipfit fill --ship coefficients/partial-example.xml#example-partial --only Yr,Nr,Yd,Nd "
@@ -47,35 +47,14 @@ void RegisterFill(CLI::App* app, FillArgs* args) {
 
 int RunFill(const FillArgs& args) {
   CheckOutputs({args.ship}, {{"--out", args.out}});  // never over the database it reads
-  FillOptions options;
-  options.method.reset();  // the set's family chooses
-  if (!args.method.empty()) {
-    FillMethod method = FillMethod::kClarke1983;
-    if (!EnumFromString(kFillMethodTable, args.method, &method)) throw InputError("--method '" + args.method + "'");
-    options.method = method;
-  }
-  EnumFromString(kLiftSlopeFormulaTable, args.lift_slope, &options.lift_slope);
-  EnumFromString(kMmgNonlinearHullTable, args.mmg_nonlinear, &options.mmg_nonlinear);
-  options.set_name = args.set;
-  if (!args.only.empty()) {
-    for (const std::string& part : Split(args.only, ',')) {
-      const std::string name = Trim(part);
-      if (name.empty()) throw InputError("--only '" + args.only + "': empty name");
-      options.only.push_back(name);
-    }
-  }
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError("--only: " + why);
-
+  const FillOptions options = ParseFillOptions({args.method, args.only, args.set, args.lift_slope, args.mmg_nonlinear});
   const ShipReference ref = ParseShipReference(args.ship);
-  Database db = ReadDatabase(ref.file);
-  Ship& ship = db.FindShip(ref.id);
-  FillSummary summary;
-  FillShip(options, &ship, &summary);
+  FillWorkflowResult result;
+  RunFillWorkflow(ReadDatabase(ref.file), ref.id, options, &result);
   // WriteDatabase parses what it is about to write and writes atomically: nothing invalid or
   // partial reaches --out.
-  WriteDatabase(db, args.out);
-  std::printf("%s", summary.FullReport().c_str());
+  WriteDatabase(result.database, args.out);
+  std::printf("%s", result.report.c_str());
   std::printf("wrote %s\n", args.out.c_str());
   return EXIT_SUCCESS;
 }

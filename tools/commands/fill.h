@@ -17,20 +17,22 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 namespace shipfit::tools {
 
-struct FillArgs {
-  std::string ship;                   // FILE[#ID]; the file's first ship without #ID
+// ship: FILE[#ID] (the file's first ship without #ID); set: the set to fill (empty = the first set,
+// or a new one); out: FILLED.xml.
+struct FillArgs : ShipArgs, OutputArgs {
   std::string method;                 // kFillMethodTable; empty: the set's family chooses
   std::string only;                   // comma-separated names; empty = everything the method fills
-  std::string set;                    // set to fill; empty = the first set, or a new one
   std::string lift_slope = "helmbold";
   std::string mmg_nonlinear = "kijima1990";  // kMmgNonlinearHullTable
-  std::string out;                    // FILLED.xml
 };
 
-// Adds the subcommand "fill" to `app`, its options bound to *args (which must outlive parsing).
-void RegisterFill(CLI::App* app, FillArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterFill(CLI::App* cmd, FillArgs* args);
 
 // EXIT_SUCCESS, or throws InputError (reported by main as one line, exit code EXIT_FAILURE).
 int RunFill(const FillArgs& args);

@@ -6,13 +6,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 #include "commands/common.h"
 
 namespace shipfit::tools {
 
-struct FitArgs {
-  std::string ship;
-  std::string set;
+// ship, set (FitArgs has no --drift-correction: drift_correction stays false); threads: 0 = all cores.
+struct FitArgs : ShipArgs, ThreadsArgs {
   std::vector<std::string> trials;
   std::string free;
   std::string fixed;
@@ -24,7 +25,6 @@ struct FitArgs {
   std::string sigma;
   std::string start = "database";
   int max_iterations = 100;
-  int threads = 1;
   std::string out;
   bool in_place = false;
   bool write_anyway = false;
@@ -38,7 +38,9 @@ struct FitArgs {
   double reference_speed = 0.0;  // Abkowitz approach speed for every trial; 0 = the set's U0 (or U0 n / n0)
 };
 
-void RegisterFit(CLI::App* app, FitArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterFit(CLI::App* cmd, FitArgs* args);
 int RunFit(const FitArgs& args);
 
 }  // namespace shipfit::tools

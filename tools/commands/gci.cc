@@ -7,31 +7,25 @@
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/json.h"
-#include "shipfit/verification/convergence.h"
+#include "shipfit/workflows/verification.h"
 
 namespace shipfit::tools {
 
-void RegisterGci(CLI::App* app, GciArgs* args) {
-  CLI::App* gci = app->add_subcommand(
-      "gci",
-      "Numerical uncertainty of three solutions: convergence ratio R, observed order p, "
-      "Richardson extrapolation, GCI (Roache; Celik et al. 2008) and the ITTC 7.5-03-01-01 "
-      "correction-factor and factor-of-safety estimates");
-  gci->add_option("--fine", args->fine, "S1, the solution with the smallest step or cell size")
+void RegisterGci(CLI::App* cmd, GciArgs* args) {
+  cmd->add_option("--fine", args->fine, "S1, the solution with the smallest step or cell size")
       ->required();
-  gci->add_option("--medium", args->medium, "S2, the medium solution")->required();
-  gci->add_option("--coarse", args->coarse, "S3, the solution with the largest step")->required();
-  gci->add_option("--r21", args->r21, "refinement ratio h2/h1 (> 1)")->required();
-  gci->add_option("--r32", args->r32, "refinement ratio h3/h2 (> 1)")->required();
-  gci->add_option("--fs", args->fs, "GCI safety factor Fs (1.25 for three solutions, >= 1)")
+  cmd->add_option("--medium", args->medium, "S2, the medium solution")->required();
+  cmd->add_option("--coarse", args->coarse, "S3, the solution with the largest step")->required();
+  cmd->add_option("--r21", args->r21, "refinement ratio h2/h1 (> 1)")->required();
+  cmd->add_option("--r32", args->r32, "refinement ratio h3/h2 (> 1)")->required();
+  cmd->add_option("--fs", args->fs, "GCI safety factor Fs (1.25 for three solutions, >= 1)")
       ->capture_default_str();
-  gci->add_option("--formal-order", args->formal_order,
+  cmd->add_option("--formal-order", args->formal_order,
                   "formal order p_th of the scheme, for the ITTC correction factor and factor of "
                   "safety (4 for RK4, 2 for second-order grids or linearly interpolated crossings)")
       ->capture_default_str();
-  gci->add_option("--summary", args->summary,
-                  "write the study as JSON to this file (e.g. GCI.json)");
-  gci->footer(
+  RegisterSummaryOption(cmd, args, "write the study as JSON to this file (e.g. GCI.json)");
+  cmd->footer(
       "Example (Roache's NPARC example, r = 2):\n"
       "  shipfit gci --fine 0.970500 --medium 0.968540 --coarse 0.961780 --r21 2 --r32 2 "
       "--summary GCI.json\n"
@@ -45,12 +39,10 @@ int RunGci(const GciArgs& args) {
     ConvergenceOptions options;
     options.safety_factor = args.fs;
     options.formal_order = args.formal_order;
-    ConvergenceStudy study;
-    AssessConvergence(args.fine, args.medium, args.coarse, args.r21, args.r32, options, &study);
-    if (!args.summary.empty()) {
-      WriteFileAtomically(args.summary, ConvergenceStudyToJson(study).Dump() + "\n");
-    }
-    std::fputs(study.FullReport().c_str(), stdout);
+    ThreeSolutionResult result;
+    RunThreeSolutionStudy({args.fine, args.medium, args.coarse, args.r21, args.r32}, options, &result);
+    if (!args.summary.empty()) WriteFileAtomically(args.summary, result.document.Dump() + "\n");
+    std::fputs(result.report.c_str(), stdout);
     if (!args.summary.empty()) std::printf("wrote %s\n", args.summary.c_str());
     return EXIT_SUCCESS;
   } catch (const InputError& e) {

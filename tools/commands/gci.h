@@ -12,23 +12,26 @@
 #define SHIPFIT_TOOLS_COMMANDS_GCI_H_
 
 #include <CLI/CLI.hpp>
+
+#include "commands/options.h"
 #include <string>
 
 namespace shipfit::tools {
 
-struct GciArgs {
+// summary: GCI.json path; empty: no file.
+struct GciArgs : OutputArgs {
   double fine = 0.0;          // S1, the solution with the smallest step or cell size
   double medium = 0.0;        // S2
   double coarse = 0.0;        // S3
   double r21 = 0.0;           // h2/h1 > 1
   double r32 = 0.0;           // h3/h2 > 1
   double fs = 1.25;           // GCI safety factor Fs
-  std::string summary;        // GCI.json path; empty: no file
   double formal_order = 4.0;  // p_th for the ITTC correction factor and factor of safety
 };
 
-// Adds the subcommand "gci" to `app`, its options bound to *args (which must outlive parsing).
-void RegisterGci(CLI::App* app, GciArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterGci(CLI::App* cmd, GciArgs* args);
 
 // Runs the study; EXIT_SUCCESS or EXIT_FAILURE (after a one-line message on stderr).
 int RunGci(const GciArgs& args);

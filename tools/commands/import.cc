@@ -25,13 +25,11 @@ double Number(const std::string& option, const std::string& text) {
 
 }  // namespace
 
-void RegisterImport(CLI::App* app, ImportArgs* args) {
-  CLI::App* cmd = app->add_subcommand(
-      "import", "Import a measured record (delimited text with any columns, or an NMEA 0183 log) as a trial CSV");
+void RegisterImport(CLI::App* cmd, ImportArgs* args) {
   cmd->add_option("--in", args->in, "Record to import (CSV/TSV/whitespace text with a header row, or NMEA log)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out", args->out, "Trial CSV to write")->required();
+  RegisterOutOption(cmd, args, "Trial CSV to write", /*required=*/true);
   cmd->add_option("--format", args->format, "auto | delimited | nmea (auto: NMEA when a line starts with '$')");
   cmd->add_option("--map", args->map,
                   "Trial column = source column, e.g. t_s=\"t [s]\",x_m=\"x [m]\",psi_deg=\"psi_hat [rad]\"");

@@ -6,11 +6,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 namespace shipfit::tools {
 
-struct ImportArgs {
+// out: the trial CSV to write.
+struct ImportArgs : OutputArgs {
   std::string in;
-  std::string out;
   std::string format = "auto";
   std::string map;
   std::string units;
@@ -29,7 +31,9 @@ struct ImportArgs {
   std::string manoeuvre;  // SPEC written as "# manoeuvre: SPEC" (checked by ManoeuvreSpec::Parse); "" = none
 };
 
-void RegisterImport(CLI::App* app, ImportArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterImport(CLI::App* cmd, ImportArgs* args);
 int RunImport(const ImportArgs& args);
 
 }  // namespace shipfit::tools

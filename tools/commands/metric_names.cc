@@ -8,22 +8,6 @@
 
 namespace shipfit::tools {
 
-std::vector<std::string> DefinedMetricNames(const Json& characteristics) {
-  std::vector<std::string> names;
-  for (const auto& [key, value] : characteristics.members()) {
-    if (value.type() == Json::Type::kNumber || value.IsNull()) {
-      names.push_back(key);
-    } else if (value.type() == Json::Type::kArray) {
-      for (std::size_t i = 0; i < value.size(); ++i) {
-        if (value[i].type() == Json::Type::kNumber || value[i].IsNull()) {
-          names.push_back(key + "_" + std::to_string(i + 1));
-        }
-      }
-    }
-  }
-  return names;
-}
-
 std::vector<std::string> ParseNameList(const std::string& text, const std::string& option) {
   std::vector<std::string> names;
   if (Trim(text).empty()) return names;
@@ -33,16 +17,6 @@ std::vector<std::string> ParseNameList(const std::string& text, const std::strin
     names.push_back(name);
   }
   return names;
-}
-
-void CheckMetricsDefined(const std::vector<std::string>& names, const std::vector<std::string>& available,
-                         const ManoeuvreSpec& spec) {
-  for (const std::string& name : names) {
-    if (std::find(available.begin(), available.end(), name) == available.end()) {
-      throw InputError("metric '" + name + "' is not defined for manoeuvre '" + spec.text + "' (available: " +
-                       JoinNames(available) + ")");
-    }
-  }
 }
 
 std::vector<std::string> DefaultValidationMetrics(const ManoeuvreSpec& spec) {

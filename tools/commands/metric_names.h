@@ -10,20 +10,18 @@
 
 #include "shipfit/core/json.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
+#include "shipfit/workflows/verification.h"
 
 namespace shipfit::tools {
 
-// Every metric the characteristics define, including those not reached (null), in JSON order.
-std::vector<std::string> DefinedMetricNames(const Json& characteristics);
+// Every metric the characteristics define, including those not reached (null), in JSON order;
+// and the check of --metrics against them (shipfit/workflows/verification.h).
+using shipfit::CheckMetricsDefined;
+using shipfit::DefinedMetricNames;
 
 // "advance_m, transfer_m" -> {"advance_m", "transfer_m"}; "" -> {}.
 // @throws InputError naming `option` on an empty name ("a,,b").
 std::vector<std::string> ParseNameList(const std::string& text, const std::string& option);
-
-// @throws InputError "metric 'x' is not defined for manoeuvre 'turn:35' (available: ...)" for the
-// first of `names` that is not in `available`.
-void CheckMetricsDefined(const std::vector<std::string>& names, const std::vector<std::string>& available,
-                         const ManoeuvreSpec& spec);
 
 // The characteristics compared by default in `shipfit validate`: for a turning circle those of
 // Table 4 of the second source paper (advance, transfer, T90, T180, tactical diameter); for a

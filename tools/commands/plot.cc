@@ -29,18 +29,87 @@ void RequireFile(const std::string& path, const std::string& option) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(option + ": " + path + ": no such file");
 }
 
+// --kind tornado | uncertainty: the figure of an analysis' JSON (SENS.json, UQ.json).
+int PlotAnalysis(const PlotArgs& args, const std::string& kind) {
+  const std::string& file = kind == "tornado" ? args.sensitivity : args.uncertainty;
+  RequireFile(file, kind == "tornado" ? "--sensitivity" : "--uncertainty");
+  const Json data = Json::Read(file);
+  plot::Figure fig(10, 10);
+  if (kind == "tornado") {
+    plot::TornadoPlotOptions o;
+    o.metrics = SplitNames(args.metrics);
+    const std::string manoeuvre =
+        data["manoeuvre"].type() == Json::Type::kString ? data["manoeuvre"].AsString() : std::string("the manoeuvre");
+    o.title = args.title.empty() ? "Sensitivity of " + manoeuvre + " to \xC2\xB1" "10 % of each coefficient"
+                                 : args.title;
+    o.subtitle = FileName(file);
+    if (args.width > 0) o.width = args.width;
+    fig = plot::TornadoPlot(data, o);
+  } else {
+    plot::IntervalPlotOptions o;
+    o.metrics = SplitNames(args.metrics);
+    o.title = args.title.empty() ? "Monte-Carlo uncertainty of the characteristics" : args.title;
+    o.subtitle = FileName(file) + (data["samples"].type() == Json::Type::kNumber
+                                       ? ", " + FormatDouble(data["samples"].AsNumber()) + " samples"
+                                       : std::string());
+    if (args.width > 0) o.width = args.width;
+    fig = plot::IntervalPlot(data, o);
+  }
+  WriteFileAtomically(args.out, fig.ToSvg("plot-" + kind));
+  std::printf("wrote %s (%s)\n", args.out.c_str(), kind.c_str());
+  return EXIT_SUCCESS;
+}
+
+// The ship's length, beam, approach speed and name for a run: --length/--beam, else --ship's
+// particulars, else the run's comments ("# L_m:", "# U0_mps:") and first u.
+struct RunScale {
+  double length = 0.0;
+  double beam = 0.0;
+  double u0 = 0.0;
+  std::string ship_name;
+};
+
+RunScale ScaleOf(const PlotArgs& args, const Trajectory& run) {
+  RunScale scale;
+  scale.length = args.length;
+  scale.beam = args.beam;
+  scale.ship_name = run.Comment("ship");
+  if (!args.ship.empty()) {
+    const ShipReference ref = ParseShipReference(args.ship);
+    const Database db = ReadDatabase(ref.file);
+    const Ship& ship = db.FindShip(ref.id);
+    if (scale.length <= 0) scale.length = ship.Get("L").value_or(0.0);
+    if (scale.beam <= 0) scale.beam = ship.Get("B").value_or(0.0);
+    scale.u0 = ship.Get("U0").value_or(0.0);
+    if (scale.ship_name.empty()) scale.ship_name = ship.name.empty() ? ship.id : ship.name;
+  }
+  double parsed = 0.0;
+  if (scale.length <= 0 && ParseDouble(run.Comment("L_m"), &parsed) && parsed > 0) scale.length = parsed;
+  if (ParseDouble(run.Comment("U0_mps"), &parsed) && parsed > 0) scale.u0 = parsed;
+  if (!(scale.u0 > 0) && run.Has(Channel::kU)) scale.u0 = run[Channel::kU].front();
+  if (!(scale.u0 > 0)) scale.u0 = 1.0;  // only the speed ratios use it; they are not drawn
+  return scale;
+}
+
 }  // namespace
 
-void RegisterPlot(CLI::App* app, PlotArgs* args) {
-  CLI::App* cmd = app->add_subcommand("plot", "Draw an SVG figure: trajectory, time histories, zigzag, fit residuals, "
-                                              "sensitivity tornado or uncertainty intervals");
+void RegisterPlot(CLI::App* cmd, PlotArgs* args) {
   cmd->add_option("--run", args->run, "Run CSV (shipfit simulate) or any trajectory CSV");
-  cmd->add_option("--trial", args->trials, "Measured trial CSV to overlay (repeatable); residuals: measured - run");
+  TrialOptions trial;
+  trial.help = "Measured trial CSV to overlay (repeatable); residuals: measured - run";
+  trial.required = false;
+  trial.must_exist = false;  // the reader's InputError names a missing file
+  RegisterTrialOption(cmd, &args->trials, trial);
   cmd->add_option("--kind", args->kind, "trajectory | history | zigzag | residuals | tornado | uncertainty "
                                         "(default: zigzag for a zigzag run, else trajectory)")
       ->check(CLI::IsMember(kKinds));
   cmd->add_option("--manoeuvre", args->manoeuvre, "The run's manoeuvre (default: its '# manoeuvre:' comment)");
-  cmd->add_option("--ship", args->ship, "Database FILE[#ID] for L, B and U0 when the run does not say");
+  ShipOptions ship;
+  ship.required = false;
+  ship.ship_help = "Database FILE[#ID] for L, B and U0 when the run does not say";
+  ship.set_help = "";
+  ship.drift_correction = false;
+  RegisterShipOptions(cmd, args, ship);
   cmd->add_option("--length", args->length, "Length L in m for the outline and the characteristics")
       ->check(CLI::Range(0.01, 10000.0));
   cmd->add_option("--beam", args->beam, "Beam B in m for the outline (default: the ship's B, else L/7)")
@@ -53,7 +122,7 @@ void RegisterPlot(CLI::App* app, PlotArgs* args) {
   cmd->add_option("--uncertainty", args->uncertainty, "UQ.json of shipfit uncertainty (--kind uncertainty)");
   cmd->add_option("--metrics", args->metrics, "Metrics of the tornado or uncertainty plot, NAME,NAME,...");
   cmd->add_option("--width", args->width, "Figure width in px")->check(CLI::Range(100, 20000));
-  cmd->add_option("--out", args->out, "SVG file to write")->required();
+  RegisterOutOption(cmd, args, "SVG file to write", /*required=*/true);
   cmd->footer(
       "Example:\n  shipfit simulate --ship coefficients/mariner.xml --manoeuvre turn:35 --out turn35.csv\n"
       "  shipfit plot --run turn35.csv --trial trials/mariner/turn35.csv --out turn35.svg\n"
@@ -68,36 +137,7 @@ int RunPlot(const PlotArgs& args) {
   std::vector<std::string> inputs = {args.run, args.sensitivity, args.uncertainty, args.ship};
   inputs.insert(inputs.end(), args.trials.begin(), args.trials.end());
   CheckOutputs(inputs, {{"--out", args.out}});
-  if (kind == "tornado" || kind == "uncertainty") {
-    const std::string& file = kind == "tornado" ? args.sensitivity : args.uncertainty;
-    RequireFile(file, kind == "tornado" ? "--sensitivity" : "--uncertainty");
-    const Json data = Json::Read(file);
-    plot::Figure fig(10, 10);
-    if (kind == "tornado") {
-      plot::TornadoPlotOptions o;
-      o.metrics = SplitNames(args.metrics);
-      o.title = args.title.empty() ? "Sensitivity of " +
-                                         (data["manoeuvre"].type() == Json::Type::kString ? data["manoeuvre"].AsString()
-                                                                                          : std::string("the manoeuvre")) +
-                                         " to \xC2\xB1" "10 % of each coefficient"
-                                   : args.title;
-      o.subtitle = FileName(file);
-      if (args.width > 0) o.width = args.width;
-      fig = plot::TornadoPlot(data, o);
-    } else {
-      plot::IntervalPlotOptions o;
-      o.metrics = SplitNames(args.metrics);
-      o.title = args.title.empty() ? "Monte-Carlo uncertainty of the characteristics" : args.title;
-      o.subtitle = FileName(file) + (data["samples"].type() == Json::Type::kNumber
-                                         ? ", " + FormatDouble(data["samples"].AsNumber()) + " samples"
-                                         : std::string());
-      if (args.width > 0) o.width = args.width;
-      fig = plot::IntervalPlot(data, o);
-    }
-    WriteFileAtomically(args.out, fig.ToSvg("plot-" + kind));
-    std::printf("wrote %s (%s)\n", args.out.c_str(), kind.c_str());
-    return EXIT_SUCCESS;
-  }
+  if (kind == "tornado" || kind == "uncertainty") return PlotAnalysis(args, kind);
 
   RequireFile(args.run, "--run");
   const Trajectory run = ReadTrajectoryCsv(args.run);
@@ -117,22 +157,9 @@ int RunPlot(const PlotArgs& args) {
   if (!spec_text.empty()) spec = ManoeuvreSpec::Parse(spec_text);
   if (kind.empty()) kind = spec && spec->type == ManoeuvreType::kZigzag ? "zigzag" : "trajectory";
 
-  double length = args.length, beam = args.beam, u0 = 0.0;
-  std::string ship_name = run.Comment("ship");
-  if (!args.ship.empty()) {
-    const ShipReference ref = ParseShipReference(args.ship);
-    const Database db = ReadDatabase(ref.file);
-    const Ship& ship = db.FindShip(ref.id);
-    if (length <= 0) length = ship.Get("L").value_or(0.0);
-    if (beam <= 0) beam = ship.Get("B").value_or(0.0);
-    u0 = ship.Get("U0").value_or(0.0);
-    if (ship_name.empty()) ship_name = ship.name.empty() ? ship.id : ship.name;
-  }
-  double parsed = 0.0;
-  if (length <= 0 && ParseDouble(run.Comment("L_m"), &parsed) && parsed > 0) length = parsed;
-  if (ParseDouble(run.Comment("U0_mps"), &parsed) && parsed > 0) u0 = parsed;
-  if (!(u0 > 0) && run.Has(Channel::kU)) u0 = run[Channel::kU].front();
-  if (!(u0 > 0)) u0 = 1.0;  // only the speed ratios use it; they are not drawn
+  const RunScale scale = ScaleOf(args, run);
+  const double length = scale.length, beam = scale.beam, u0 = scale.u0;
+  const std::string& ship_name = scale.ship_name;
 
   if ((kind == "trajectory" || kind == "zigzag") && !(length > 0)) {
     throw InputError(args.run + ": the ship length is unknown (no '# L_m:' comment): give --ship FILE or --length L");

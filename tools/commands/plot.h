@@ -18,14 +18,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 namespace shipfit::tools {
 
-struct PlotArgs {
+// ship: FILE[#ID] for L, B and U0; out: the SVG.
+struct PlotArgs : ShipArgs, OutputArgs {
   std::string run;                  // RUN.csv (shipfit simulate), or a trial
   std::vector<std::string> trials;  // measured trials to overlay (residuals: measured - run)
   std::string kind;                 // "" = from the manoeuvre
   std::string manoeuvre;            // default: the run's "# manoeuvre:" comment
-  std::string ship;                 // FILE[#ID]: L, B and U0
   double length = 0.0;
   double beam = 0.0;
   double outline_interval = 0.0;    // s; 0 = automatic
@@ -35,10 +37,11 @@ struct PlotArgs {
   std::string uncertainty;          // UQ.json (uncertainty)
   std::string metrics;              // tornado / uncertainty: NAME,NAME,...
   int width = 0;                    // px; 0 = the figure's default
-  std::string out;
 };
 
-void RegisterPlot(CLI::App* app, PlotArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterPlot(CLI::App* cmd, PlotArgs* args);
 int RunPlot(const PlotArgs& args);
 
 }  // namespace shipfit::tools

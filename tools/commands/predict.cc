@@ -14,12 +14,11 @@
 
 namespace shipfit::tools {
 
-void RegisterPredict(CLI::App* app, PredictArgs* args) {
-  CLI::App* cmd = app->add_subcommand(
-      "predict", "Held-out prediction: simulate measured trials from their measured initial state and compare");
-  cmd->add_option("--ship", args->ship, "Database file, optionally #ship-id")->required();
-  cmd->add_option("--set", args->set, "Coefficient set name (default: the ship's first set)");
-  cmd->add_option("--trial", args->trials, "Trial CSV(s) to predict")->required()->check(CLI::ExistingFile);
+void RegisterPredict(CLI::App* cmd, PredictArgs* args) {
+  RegisterShipOptions(cmd, args);
+  TrialOptions trial;
+  trial.help = "Trial CSV(s) to predict";
+  RegisterTrialOption(cmd, &args->trials, trial);
   cmd->add_option("--closed-loop", args->closed_loop,
                   "auto: zigzags switch the rudder on the simulated heading; off: replay every recorded rudder")
       ->check(CLI::IsMember(EnumNames(kClosedLoopTable)));
@@ -27,9 +26,9 @@ void RegisterPredict(CLI::App* app, PredictArgs* args) {
                   "Seconds of the first samples the measured initial state is estimated from (default 1)");
   cmd->add_option("--reference-speed", args->reference_speed,
                   "Abkowitz reference speed in m/s (default: the model's U0, or U0 n / n0)");
-  cmd->add_option("--tolerance", args->tolerance, "Relative tolerance of the Dormand-Prince integrator");
-  cmd->add_flag("--drift-correction", args->drift_correction,
-                "Evaluate the rudder terms at the effective angle delta - beta_R");
+  IntegratorOptions integrator;
+  integrator.check_tolerance = false;
+  RegisterIntegratorOptions(cmd, args, integrator);
   RegisterInputOptions(cmd, &args->inputs);
   cmd->add_option("--report", args->report, "PRED.json to write")->required();
   cmd->add_option("--out-dir", args->out_dir, "Existing folder to write each predicted run CSV to (<trial>.pred.csv)");

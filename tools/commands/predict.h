@@ -8,25 +8,26 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 #include "commands/common.h"
 
 namespace shipfit::tools {
 
-struct PredictArgs {
-  std::string ship;
-  std::string set;
+// ship, set, drift_correction; tolerance (Dormand-Prince, default 1e-6).
+struct PredictArgs : ShipArgs, IntegratorArgs {
   std::vector<std::string> trials;
   std::string closed_loop = "auto";
   double initial_window = 1.0;
   double reference_speed = 0.0;
-  double tolerance = 1e-6;
-  bool drift_correction = false;
   InputArgs inputs;
   std::string report;
   std::string out_dir;
 };
 
-void RegisterPredict(CLI::App* app, PredictArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterPredict(CLI::App* cmd, PredictArgs* args);
 int RunPredict(const PredictArgs& args);
 
 }  // namespace shipfit::tools

@@ -1,4 +1,4 @@
-// `shipfit report`: runs a study (tools/commands/study.h, docs/report.md) and writes one
+// `shipfit report`: runs a study (shipfit/workflows/study.h, docs/report.md) and writes one
 // self-contained HTML report: ship and coefficients with provenance, manoeuvre characteristics
 // and IMO compliance, validation against trials, the fit before/after, identifiability warnings,
 // sensitivity ranking, Monte-Carlo uncertainty, and the command line and versions that made it.
@@ -17,15 +17,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 namespace shipfit::tools {
 
-struct ReportArgs {
+// out: REPORT.html; default: the study's file name with .html, in the working directory.
+struct ReportArgs : OutputArgs {
   std::string study;   // STUDY.xml
-  std::string out;     // REPORT.html; default: the study's file name with .html, in the working directory
   bool quiet = false;  // no progress on stderr
 };
 
-void RegisterReport(CLI::App* app, ReportArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterReport(CLI::App* cmd, ReportArgs* args);
 int RunReport(const ReportArgs& args);
 
 }  // namespace shipfit::tools

@@ -18,27 +18,27 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 #include "commands/common.h"
 
 namespace shipfit::tools {
 
-struct SensitivityArgs {
-  std::string ship;
-  std::string set;
+// ship, set, drift_correction; tolerance (Dormand-Prince, default 1e-9); threads (0 = all cores);
+// out (SENS.csv), summary (SENS.json).
+struct SensitivityArgs : ShipArgs, IntegratorArgs, ThreadsArgs, OutputArgs {
+  SensitivityArgs() { tolerance = kSensitivityTolerance; }
   std::string manoeuvre;
   std::string coefficients = "all";  // NAME,NAME,... | all
   std::string metrics;               // NAME,NAME,...; empty = every characteristic
   double relative_step = 1e-3;
-  double tolerance = 1e-9;           // Dormand-Prince relative tolerance
-  int threads = 1;
   int top = 10;                      // rows per metric on stdout (0 = all)
-  bool drift_correction = false;
-  std::string out;                   // SENS.csv
-  std::string summary;               // SENS.json
   InputArgs inputs;
 };
 
-void RegisterSensitivity(CLI::App* app, SensitivityArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterSensitivity(CLI::App* cmd, SensitivityArgs* args);
 int RunSensitivity(const SensitivityArgs& args);
 
 }  // namespace shipfit::tools

@@ -5,30 +5,27 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 #include "commands/common.h"
 
 namespace shipfit::tools {
 
-struct SimulateArgs {
-  std::string ship;
-  std::string set;
+// ship, set, drift_correction; integrator, tolerance, step; out (RUN.csv), summary (RUN.json).
+struct SimulateArgs : ShipArgs, IntegratorArgs, OutputArgs {
   std::string manoeuvre;
   double speed = 0.0;
   double duration = 0.0;
-  std::string integrator = "dopri";
-  double tolerance = 1e-6;
-  double step = 0.05;
   double sample = 1.0;
-  bool drift_correction = false;
   bool neutral_rudder = false;
   std::string noise;       // "x=1,y=1,psi=0.1,u=0.02,v=0.02,r=0.01,delta=0.1": synthetic trial
   unsigned seed = 1;
-  std::string out;
-  std::string summary;
   InputArgs inputs;
 };
 
-void RegisterSimulate(CLI::App* app, SimulateArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterSimulate(CLI::App* cmd, SimulateArgs* args);
 int RunSimulate(const SimulateArgs& args);
 
 }  // namespace shipfit::tools

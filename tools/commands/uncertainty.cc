@@ -14,7 +14,7 @@
 #include "shipfit/core/json.h"
 #include "shipfit/core/text.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
-#include "shipfit/version.h"
+#include "shipfit/workflows/analysis.h"
 
 namespace shipfit::tools {
 
@@ -25,22 +25,11 @@ std::vector<std::string> NameList(const std::string& text) {
   return Trim(text) == "all" ? std::vector<std::string>() : SplitNames(text);
 }
 
-// JSON numbers are written with 12 significant digits: larger seeds go out as text so that the
-// run can be repeated exactly.
-Json SeedJson(std::uint64_t seed) {
-  if (seed < 1000000000000ULL) return Json(static_cast<double>(seed));
-  return Json(std::to_string(seed));
-}
-
 }  // namespace
 
-void RegisterUncertainty(CLI::App* app, UncertaintyArgs* args) {
-  CLI::App* cmd = app->add_subcommand(
-      "uncertainty", "Monte-Carlo propagation of coefficient uncertainty to a manoeuvre's characteristics");
+void RegisterUncertainty(CLI::App* cmd, UncertaintyArgs* args) {
   RegisterInputOptions(cmd, &args->inputs);
-  cmd->add_option("--ship", args->ship, "Database file, optionally #ship-id (default: the file's first ship)")
-      ->required();
-  cmd->add_option("--set", args->set, "Coefficient set name (default: the ship's first set)");
+  RegisterShipOptions(cmd, args);
   cmd->add_option("--manoeuvre", args->manoeuvre, "turn:35 | zigzag:10/10 | pullout:35 | ... (run until complete)")
       ->required();
   cmd->add_option("--from-fit", args->from_fit,
@@ -53,14 +42,9 @@ void RegisterUncertainty(CLI::App* app, UncertaintyArgs* args) {
       ->required()
       ->check(NumberRange(2, 1e6));
   cmd->add_option("--seed", args->seed, "Seed of the std::mt19937_64 generator (default 1)");
-  cmd->add_option("--threads", args->threads,
-                  "Simulation threads in [0, 256], 0 = all cores (default 1; results do not depend on it)")
-      ->check(NumberRange(0, 256));
-  cmd->add_option("--tolerance", args->tolerance, "Dormand-Prince relative tolerance in [1e-14, 0.1] (default 1e-6)")
-      ->check(NumberRange(1e-14, 0.1));
-  cmd->add_flag("--drift-correction", args->drift_correction,
-                "Evaluate the rudder terms at the effective angle delta - beta_R (drift angle at the rudder)");
-  cmd->add_option("--summary", args->summary, "UQ.json: per-characteristic mean, std, 2.5 % and 97.5 % quantiles");
+  RegisterThreadsOption(cmd, args);
+  RegisterIntegratorOptions(cmd, args);
+  RegisterSummaryOption(cmd, args, "UQ.json: per-characteristic mean, std, 2.5 % and 97.5 % quantiles");
   cmd->footer(
       "Example:\n  shipfit uncertainty --ship coefficients/mariner.xml --manoeuvre turn:35 --sigma 0.05 "
       "--samples 1000 --seed 7 --threads 2 --summary uq.json\n  shipfit uncertainty --ship tuned.xml "
@@ -116,46 +100,11 @@ int RunUncertainty(const UncertaintyArgs& args) {
   PropagateUncertainty(model, manoeuvre, distribution, options, &summary);
 
   // ---- UQ.json ------------------------------------------------------------------------------
-  Json coefficients = Json::Array();
-  for (std::size_t i = 0; i < distribution.indices.size(); ++i) {
-    const int idx = distribution.indices[i];
-    const Eigen::Index k = static_cast<Eigen::Index>(i);
-    coefficients.Push(Json::Object()
-                          .Set("name", distribution.names[i])
-                          .Set("mean", model.ConventionSign(idx) * distribution.mean(k))
-                          .Set("std", std::sqrt(distribution.covariance(k, k))));
-  }
-  Json metrics = Json::Object();
-  for (const MetricStatistics& m : summary.metrics) {
-    metrics.Set(m.name, Json::Object()
-                            .Set("nominal", m.nominal)
-                            .Set("mean", m.mean)
-                            .Set("std", m.std)
-                            .Set("q025", m.q025)
-                            .Set("q975", m.q975)
-                            .Set("min", m.min)
-                            .Set("max", m.max));
-  }
-  Json failures = Json::Array();
-  for (const std::string& f : summary.failures) failures.Push(f);
-  Json notes = Json::Array();
-  for (const std::string& n : summary.notes) notes.Push(n);
-  Json report = Json::Object();
-  report.Set("shipfit_version", SHIPFIT_VERSION_STRING).Set("command", CommandLine());
-  report.Set("ship", ship.id).Set("set", set.name).Set("manoeuvre", manoeuvre.text);
-  report.Set("source", summary.source);
-  if (from_fit) report.Set("from_fit", args.from_fit);
-  else report.Set("sigma", relative_sigma);
-  report.Set("samples", summary.samples).Set("failed", summary.failed);
-  report.Set("seed", SeedJson(summary.seed)).Set("threads", summary.threads);
-  report.Set("integrator", EnumToString(kIntegratorTypeTable, options.simulation.integrator.type));
-  report.Set("tolerance", options.simulation.integrator.tolerance);
-  report.Set("duration", "until the manoeuvre is complete");
-  report.Set("quantiles", "linear interpolation between order statistics (Hyndman-Fan type 7)");
-  report.Set("convention", "coefficient means in the set's stored convention (rudder_sign '" +
-                               EnumToString(kRudderSignTable, set.rudder_sign) + "')");
-  report.Set("coefficients", coefficients).Set("metrics", metrics);
-  report.Set("failures", failures).Set("notes", notes).Set("time_s", summary.seconds);
+  UncertaintyDocumentOptions document;
+  document.command = CommandLine();
+  if (from_fit) document.from_fit = args.from_fit;
+  else document.sigma = relative_sigma;
+  const Json report = UncertaintyDocument(model, ship, set, manoeuvre, distribution, options, summary, document);
   if (!args.summary.empty()) WriteFileAtomically(args.summary, report.Dump());
 
   std::printf("%s: %s, %s\n", ship.name.empty() ? ship.id.c_str() : ship.name.c_str(), set.name.c_str(),

@@ -20,13 +20,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 #include "commands/common.h"
 
 namespace shipfit::tools {
 
-struct UncertaintyArgs {
-  std::string ship;
-  std::string set;
+// ship, set, drift_correction; tolerance (Dormand-Prince, default 1e-6); threads (0 = all cores);
+// summary (UQ.json).
+struct UncertaintyArgs : ShipArgs, IntegratorArgs, ThreadsArgs, OutputArgs {
   std::string manoeuvre;
   std::string from_fit;              // FIT.json
   std::string sigma;                 // REL as text; empty = not given
@@ -34,14 +36,12 @@ struct UncertaintyArgs {
   std::string metrics;               // NAME,NAME,...; empty = every characteristic
   int samples = 0;
   std::uint64_t seed = 1;
-  int threads = 1;
-  double tolerance = 1e-6;           // Dormand-Prince relative tolerance
-  bool drift_correction = false;
-  std::string summary;               // UQ.json
   InputArgs inputs;
 };
 
-void RegisterUncertainty(CLI::App* app, UncertaintyArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterUncertainty(CLI::App* cmd, UncertaintyArgs* args);
 int RunUncertainty(const UncertaintyArgs& args);
 
 }  // namespace shipfit::tools

@@ -22,26 +22,26 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 #include "commands/common.h"
 
 namespace shipfit::tools {
 
-struct ValidateArgs {
-  std::string ship;         // FILE[#ID]
-  std::string set;          // empty: the ship's first set
+// ship, set, drift_correction; tolerance (Dormand-Prince, default 1e-8); summary (VALIDATE.json).
+struct ValidateArgs : ShipArgs, IntegratorArgs, OutputArgs {
+  ValidateArgs() { tolerance = kReferenceTolerance; }
   std::string trial;        // measured trial CSV
   std::string manoeuvre;    // the trial's manoeuvre, e.g. turn:35
   std::string uncertainty;  // UQ.json; empty: no validation comparison, only the table
   std::string metrics;      // comma-separated; empty: the manoeuvre's default characteristics
   double data_uncertainty_percent = 0.0;  // U_D as a percentage of |D|; 0 = not known
-  double tolerance = 1e-8;                // Dormand-Prince relative tolerance of the simulation
-  bool drift_correction = false;
-  std::string summary;      // VALIDATE.json; empty: none
   InputArgs inputs;
 };
 
-// Adds the subcommand "validate" to `app`, its options bound to *args (which must outlive parsing).
-void RegisterValidate(CLI::App* app, ValidateArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterValidate(CLI::App* cmd, ValidateArgs* args);
 
 // EXIT_SUCCESS, or throws InputError (reported by main as one line, exit code EXIT_FAILURE).
 int RunValidate(const ValidateArgs& args);

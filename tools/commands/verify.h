@@ -18,25 +18,25 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/options.h"
+
 #include "commands/common.h"
 
 namespace shipfit::tools {
 
-struct VerifyArgs {
-  std::string ship;       // FILE[#ID]
-  std::string set;        // empty: the ship's first set
+// ship, set, drift_correction; summary (VERIFY.json; empty: none).
+struct VerifyArgs : ShipArgs, OutputArgs {
   std::string manoeuvre;  // turn:35, zigzag:10/10, ...
   std::string steps;      // "H1,H2,H3" in s, fine to coarse
   std::string metrics;    // comma-separated; empty: every metric that changes with the step
   double speed = 0.0;     // [m/s] approach speed; 0 = the ship's U0
   double sample = 1.0;    // [s] output sample interval of each run
-  bool drift_correction = false;
-  std::string summary;    // VERIFY.json; empty: none
   InputArgs inputs;
 };
 
-// Adds the subcommand "verify" to `app`, its options bound to *args (which must outlive parsing).
-void RegisterVerify(CLI::App* app, VerifyArgs* args);
+// Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
+// bound to *args (which must outlive parsing).
+void RegisterVerify(CLI::App* cmd, VerifyArgs* args);
 
 // EXIT_SUCCESS, or throws InputError (reported by main as one line, exit code EXIT_FAILURE).
 int RunVerify(const VerifyArgs& args);

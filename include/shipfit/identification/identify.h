@@ -33,6 +33,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <ceres/types.h>
 
 #include "shipfit/core/enum_table.h"
 #include "shipfit/core/json.h"
@@ -43,7 +44,20 @@
 namespace shipfit {
 
 enum class ShootingType { kSingle, kMultiple, kAuto };
+constexpr EnumEntry<ShootingType> kShootingTypeTable[] = {
+    {ShootingType::kSingle, "single"}, {ShootingType::kMultiple, "multiple"}, {ShootingType::kAuto, "auto"}};
 enum class LossType { kNone, kHuber, kCauchy };
+constexpr EnumEntry<LossType> kLossTypeTable[] = {
+    {LossType::kNone, "none"}, {LossType::kHuber, "huber"}, {LossType::kCauchy, "cauchy"}};
+// How the solve ended; the names are Ceres's termination types (FIT.json "termination"). A cost
+// that is not finite is kFailure whatever Ceres said.
+enum class IdentificationTermination { kConvergence, kNoConvergence, kFailure, kUserSuccess, kUserFailure };
+constexpr EnumEntry<IdentificationTermination> kIdentificationTerminationTable[] = {
+    {IdentificationTermination::kConvergence, "CONVERGENCE"},
+    {IdentificationTermination::kNoConvergence, "NO_CONVERGENCE"},
+    {IdentificationTermination::kFailure, "FAILURE"},
+    {IdentificationTermination::kUserSuccess, "USER_SUCCESS"},
+    {IdentificationTermination::kUserFailure, "USER_FAILURE"}};
 // How each trial's initial state [u, v, r, x, y, psi] enters the fit (docs/identification.md):
 // kEstimated: free, anchored to the first sample with the measurement sigmas (clean synthetic
 // trials); kMeasured: the average of the first samples over initial_window, held fixed (real
@@ -90,6 +104,32 @@ struct ChannelSigmas {
   bool Parse(const std::string& text, std::string* why);
 };
 
+// The settings of the Ceres solver in each stage of Identify() (ceres::Solver::Options). The
+// defaults are the tuned ones (docs/identification.md): change them to study the solver, not to
+// fit.
+struct SolverSettings {
+  // Linear solver of the multiple-shooting stage: its Jacobian is block sparse (node states couple
+  // only neighbouring segments).
+  ceres::LinearSolverType multiple_shooting_linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
+  // Linear solver of single shooting and of the single-shooting polish: few, dense parameters.
+  ceres::LinearSolverType single_shooting_linear_solver = ceres::DENSE_QR;
+  ceres::TrustRegionStrategyType trust_region_strategy = ceres::LEVENBERG_MARQUARDT;
+  // Scaled coefficients and whitened residuals make Gauss-Newton steps good from the start: a
+  // large initial trust region takes them (5 instead of 13 iterations on BM_FitMariner8), and
+  // Levenberg-Marquardt shrinks it at once when a step fails.
+  double initial_trust_region_radius = 1e8;
+  // A step whose simulation diverges is an invalid step: allow enough of them in a row for the
+  // radius to shrink to a safe one.
+  int max_num_consecutive_invalid_steps = 20;
+  double function_tolerance = 1e-10;
+  double gradient_tolerance = 1e-12;
+  double parameter_tolerance = 1e-10;
+  // With IdentificationOptions::check_gradients: central differences of a rollout; entries near
+  // 1e-8 carry ~1e-4 relative noise.
+  double gradient_check_relative_precision = 1e-3;
+  double gradient_check_numeric_derivative_relative_step_size = 1e-7;
+};
+
 struct IdentificationOptions {
   ShootingType shooting = ShootingType::kAuto;  // kAuto: multiple shooting, then a single-shooting polish
   double segment_length = 60.0;   // [s], multiple shooting
@@ -117,8 +157,9 @@ struct IdentificationOptions {
   double initial_state_factor = 1.0;  // initial-state prior sigma = factor * measurement sigma
   LossType loss = LossType::kNone;
   double loss_scale = 1.0;
-  int max_iterations = 100;
+  int max_iterations = 100;       // per stage
   int threads = 1;
+  SolverSettings solver;
   bool verbose = true;            // one line per iteration on stderr
   std::function<bool()> cancel;   // return true to stop the solve (GUI)
   // Called after every solver iteration with the iteration number (from 0, restarting in each
@@ -131,6 +172,16 @@ struct IdentificationOptions {
 
   bool IsValid(std::string* why) const;
 };
+
+// "single" | "multiple:SEGMENT_S" (decimal, 1 <= SEGMENT_S <= 1e4) | "auto" into options->shooting
+// and options->segment_length. @throws InputError "WHAT: 'TEXT' is not ..." (`what` names the
+// option, e.g. "--shooting").
+void ParseShooting(const std::string& text, const std::string& what, IdentificationOptions* options);
+// "single", "multiple:60" or "auto": the text ParseShooting reads back.
+std::string ShootingToString(const IdentificationOptions& options);
+// "none" | "huber:S" | "cauchy:S" (S > 0) into options->loss and options->loss_scale.
+// @throws InputError "WHAT: 'TEXT' is not none, huber:S or cauchy:S".
+void ParseLoss(const std::string& text, const std::string& what, IdentificationOptions* options);
 
 struct CoefficientEstimate {
   std::string name;
@@ -157,7 +208,7 @@ struct TrialReport {
 struct IdentificationSummary {
   bool converged = false;
   bool usable = false;
-  std::string termination;  // Ceres termination type
+  IdentificationTermination termination = IdentificationTermination::kFailure;
   std::string message;
   std::string shooting;     // what was run, e.g. "multiple:60 + single polish"
   double initial_cost = -1.0;
@@ -179,7 +230,13 @@ struct IdentificationSummary {
   std::string reference_speed;      // which approach speed was used, e.g. "U0 = 7.7175 m/s (the set's particular)"
   std::vector<std::string> notes;   // inputs given but not used, reported once
 
+  // One line: converged or not, stages, cost, iterations, time, termination (and the message).
   std::string BriefReport() const;
+  // BriefReport() plus the coefficient table (start, fitted, std error, change, at bound, prior;
+  // internal convention), the identifiability report (condition number, singular values,
+  // |correlation| > 0.95 pairs, weakest combination) and per trial the RMS before and after and
+  // any divergence.
+  std::string FullReport() const;
   bool IsSolutionUsable() const { return usable; }
 };
 

@@ -16,7 +16,8 @@
 //
 // Error control (adaptive methods): the weighted RMS norm of the embedded error estimate with
 // weights 1 / (atol_i + rtol max(|x_i|, |x_new_i|)), rtol = tolerance, atol_i = tolerance * scale_i;
-// step factor 0.9 err^(-1/5), bounded to [0.2, 5]; no growth right after a rejection.
+// the step factor follows IntegratorOptions::step_control (StepControl: 0.9 err^(-1/5), bounded to
+// [0.2, 5], no growth right after a rejection).
 // Adaptive steps are for double only: under Jets use fixed steps (identification.md §3); the
 // error norm looks at the scalar part only.
 #ifndef SHIPFIT_INTEGRATORS_INTEGRATOR_H_
@@ -35,13 +36,44 @@
 
 namespace shipfit {
 
+// Integrator tolerances by role: the one place of each default.
+constexpr double kDefaultTolerance = 1e-6;      // a simulation: simulate, predict, uncertainty, the GUI
+constexpr double kReferenceTolerance = 1e-8;    // reference runs: validation and the report's simulations
+constexpr double kSensitivityTolerance = 1e-9;  // finite-difference sensitivities: the metric noise stays
+                                                // ~1e-8 of the change a relative step makes
+
+// The step-size policy of the adaptive methods (Hairer, Norsett & Wanner I, II.4): after an
+// accepted step with error norm err <= 1 the next step is h * clamp(safety err^(-exponent),
+// min_factor, max_factor) (max_factor for err = 0), at most 1 right after a rejection; a rejected
+// step is retried with h * max(min_factor, safety err^(-exponent)).
+struct StepControl {
+  double safety = 0.9;
+  double min_factor = 0.2;   // the strongest shrink per step
+  double max_factor = 5.0;   // the strongest growth per step
+  double exponent = 0.2;     // 1 / (q + 1) for an error estimate of order q (4 for both embedded pairs)
+  bool no_growth_after_rejection = true;
+  // A step below min_relative_step max(1, |t|) [s] is an underflow: Step() fails.
+  double min_relative_step = 1e-12;
+
+  bool IsValid(std::string* why) const {
+    if (!(safety > 0 && safety <= 1) || !(min_factor > 0 && min_factor <= 1) || !(max_factor >= 1) ||
+        !std::isfinite(max_factor) || !(exponent > 0) || !(min_relative_step > 0 && min_relative_step < 1)) {
+      *why = "the step control needs 0 < safety <= 1, 0 < min_factor <= 1 <= max_factor, exponent > 0 and "
+             "0 < min_relative_step < 1";
+      return false;
+    }
+    return true;
+  }
+};
+
 struct IntegratorOptions {
   IntegratorType type = IntegratorType::kDormandPrince;
-  double tolerance = 1e-6;   // adaptive: relative tolerance (absolute = tolerance * scale)
+  double tolerance = kDefaultTolerance;  // adaptive: relative tolerance (absolute = tolerance * scale)
   double step = 0.05;        // RK4: fixed step [s]
   double max_step = 0.0;     // adaptive: largest step [s], 0 = unlimited
   double initial_step = 0.0; // adaptive: first step [s], 0 = automatic (Hairer-Wanner estimate)
   long max_steps = 50000000; // safety net against runaway integrations
+  StepControl step_control;  // adaptive: the step-size policy
 
   bool IsValid(std::string* why) const {
     if (type == IntegratorType::kRk4 && !(step > 0 && std::isfinite(step))) {
@@ -56,6 +88,7 @@ struct IntegratorOptions {
       *why = "max_step and initial_step must not be negative";
       return false;
     }
+    if (type != IntegratorType::kRk4 && !step_control.IsValid(why)) return false;
     return true;
   }
 };
@@ -93,31 +126,33 @@ class Integrator {
     if (stats_.steps >= options_.max_steps) return false;
     if (!Adaptive()) {
       double h = options_.step;
-      if (h >= remaining * (1.0 - 1e-12)) h = remaining;
-      Accept(h, Trial(h, &x_new_));
+      if (h >= remaining * (1.0 - kEndSnap)) h = remaining;
+      Trial(h, &x_new_);
+      Accept(h);
       return true;
     }
+    const StepControl& control = options_.step_control;
     bool rejected_before = false;
     while (true) {
       double h = h_;
       if (options_.max_step > 0) h = std::min(h, options_.max_step);
-      const bool clipped = h >= remaining * (1.0 - 1e-12);
+      const bool clipped = h >= remaining * (1.0 - kEndSnap);
       if (clipped) h = remaining;
-      if (h < 1e-12 * std::max(1.0, std::abs(t_))) return false;
+      if (h < control.min_relative_step * std::max(1.0, std::abs(t_))) return false;
       const double err = Trial(h, &x_new_);
       if (err <= 1.0) {
-        double factor = err > 0 ? 0.9 * std::pow(err, -1.0 / 5.0) : 5.0;
-        factor = std::min(5.0, std::max(0.2, factor));
-        if (rejected_before) factor = std::min(1.0, factor);
+        double factor = err > 0 ? control.safety * std::pow(err, -control.exponent) : control.max_factor;
+        factor = std::min(control.max_factor, std::max(control.min_factor, factor));
+        if (rejected_before && control.no_growth_after_rejection) factor = std::min(1.0, factor);
         const double proposal = h * factor;
         // A step shortened to hit t_limit does not shrink the proposal for the next one.
         h_ = clipped ? std::max(h_, proposal) : proposal;
-        Accept(h, err);
+        Accept(h);
         return true;
       }
       ++stats_.rejected;
       rejected_before = true;
-      h_ = h * std::max(0.2, 0.9 * std::pow(err, -1.0 / 5.0));
+      h_ = h * std::max(control.min_factor, control.safety * std::pow(err, -control.exponent));
     }
   }
 
@@ -127,7 +162,7 @@ class Integrator {
     const double h = t - t_prev_;
     if (h <= 0) return x_prev_;
     Vector out;
-    TrialFrom(t_prev_, x_prev_, f_prev_, h, &out, nullptr);
+    TrialFrom(t_prev_, x_prev_, f_prev_, h, &out);
     return out;
   }
 
@@ -163,6 +198,9 @@ class Integrator {
   void set_step(double h) { options_.step = h; }
 
  private:
+  // A step within this relative distance of t_limit ends exactly at t_limit (no sliver step).
+  static constexpr double kEndSnap = 1e-12;
+
   void Evaluate(double t, const Vector& x, Vector* f) {
     system_(t, x, f);
     ++stats_.evaluations;
@@ -182,8 +220,7 @@ class Integrator {
 
   // One step of size h from (t0, x0) with derivative f0; stages kept in k_. Returns the error norm
   // (0 for methods without an estimate).
-  double TrialFrom(double t0, const Vector& x0, const Vector& f0, double h, Vector* out, bool* ok) {
-    (void)ok;
+  double TrialFrom(double t0, const Vector& x0, const Vector& f0, double h, Vector* out) {
     const int s = tableau_.stages;
     k_[0] = f0;
     for (int i = 1; i < s; ++i) {
@@ -214,9 +251,9 @@ class Integrator {
     return ErrorNorm(x0, *out, err);
   }
 
-  double Trial(double h, Vector* out) { return TrialFrom(t_, x_, f_, h, out, nullptr); }
+  double Trial(double h, Vector* out) { return TrialFrom(t_, x_, f_, h, out); }
 
-  void Accept(double h, double /*err*/) {
+  void Accept(double h) {
     t_prev_ = t_;
     x_prev_ = x_;
     f_prev_ = f_;

@@ -10,6 +10,7 @@
 #ifndef SHIPFIT_MANOEUVRES_SIMULATE_H_
 #define SHIPFIT_MANOEUVRES_SIMULATE_H_
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,6 +56,14 @@ struct SimulationConfig {
   double start_time = 0.0;  // [s]
   // Optional envelope checked at every step besides the model's DivergenceLimits.
   std::optional<SimulationEnvelope> envelope;
+  // Optional commanded rudder angle [rad] from the time [s] and the state (u, v, r, x0, y0, psi,
+  // delta in SI; an autopilot, Python's delta_c(t, state)) in place of the manoeuvre's orders. The
+  // manoeuvre still ends the run (its heading events: a turn's 540 deg) unless `duration` is given.
+  // The servo acts on it as on any order: clipped to the rudder limit, rate limit and lag through
+  // the servo ODE (the closed-form servo needs a piecewise-constant command). Called at every
+  // right-hand-side evaluation and sample, on the thread that runs Simulate(); the neutral rudder
+  // offset is not added (it returns the absolute angle). An exception it throws ends Simulate().
+  std::function<double(double t, const ModelState<double>& x)> rudder_command;
   bool IsValid(std::string* why) const;
 };
 

@@ -1,0 +1,106 @@
+// The fit workflow: `shipfit fit`, the study report's <fit>, the GUI's fit and shipfit.fit() in
+// Python are this one function and its setup, in the set's own convention.
+//
+//   FitWorkflowOptions options;
+//   options.setup.free = "Yv,Yr,Nv,Nr";          // or a preset: linear | nonlinear | missing
+//   options.setup.bounds = {"Nr=-0.1:0"};        // stored convention, as the database writes it
+//   options.setup.shooting = "auto";
+//   FitWorkflowResult result;
+//   RunFitWorkflow(db, "mariner", "", trials, options, &result);
+//   result.report;                               // the FIT.json document
+//   result.database;                             // the tuned database (written back in memory)
+//
+// Text settings (free, bounds, priors, loss, shooting, sigma) are parsed here and their errors are
+// InputErrors that name the option as the command line spells it ("--bound: 'Nr=1' is not
+// NAME=LO:HI"), so every front end reports the same message.
+#ifndef SHIPFIT_WORKFLOWS_FIT_H_
+#define SHIPFIT_WORKFLOWS_FIT_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "shipfit/coefficients/database.h"
+#include "shipfit/core/json.h"
+#include "shipfit/identification/identify.h"
+#include "shipfit/models/model.h"
+#include "shipfit/workflows/write_back.h"
+
+namespace shipfit {
+
+// The free-set presets of --free besides an explicit list of names.
+enum class FreePreset { kList, kLinear, kNonlinear, kMissing };
+constexpr EnumEntry<FreePreset> kFreePresetTable[] = {{FreePreset::kLinear, "linear"},
+                                                      {FreePreset::kNonlinear, "nonlinear"},
+                                                      {FreePreset::kMissing, "missing"}};
+
+// The fit's settings as text, exactly as `shipfit fit` takes them (docs/identification.md).
+struct FitSetupOptions {
+  std::string free;                  // NAME,NAME,... | linear | nonlinear | missing
+  std::string fixed;                 // NAME,... removed from the free set
+  std::vector<std::string> bounds;   // NAME=LO:HI in the set's own convention
+  double prior_sigma = 0.0;          // > 0: Gaussian prior sigma = REL * |start| on every free coefficient
+  std::vector<std::string> priors;   // NAME=SIGMA around the start value
+  std::string loss = "none";         // none | huber:S | cauchy:S
+  std::string shooting = "auto";     // single | multiple:SEGMENT_S | auto
+  std::string sigma;                 // measurement sigmas "psi=0.1,x=1,..." ("" = defaults)
+  std::string start = "database";    // database | regression (equation-error start)
+  // Appended to the --free message "coefficient 'X' is not in set 'S'", e.g. " of ship 'mariner'
+  // (coefficients/mariner.xml)".
+  std::string where;
+};
+
+// The free coefficients that `free` (a preset or a list) and `fixed` select, in the set's order for
+// a preset and in the given order for a list. Presets: linear = the hydrodynamic (not acceleration,
+// not wind) terms of degree 1, nonlinear = of degree >= 2 (an MMG set: its X/Y/N hull polynomial
+// names, degree = the powers of v and r), missing = every coefficient that is not published.
+// @throws InputError naming an unknown (`where` appended) or repeated name, or an empty selection.
+std::vector<std::string> SelectFreeCoefficients(const CoefficientSet& set, const std::string& free,
+                                                const std::string& fixed, const std::string& where = "");
+
+// Free set, bounds and priors for Identify(), converted to the model's internal convention: a bound
+// [lo, hi] of a coefficient with ConventionSign -1 becomes [-hi, -lo]; priors are centred on the
+// model's (start) parameters. Under --free missing every estimate without a prior gets one: sigma =
+// its std_error, else 30 % of |value|. @throws InputError naming the option and the coefficient.
+FitConfig MakeFitConfig(const Model& model, const CoefficientSet& set, const FitSetupOptions& setup);
+
+// Applies the text settings (sigma, loss, shooting) to `options`. @throws InputError "--sigma: ...",
+// "--loss: ...", "--shooting: ...".
+void ApplyFitSetup(const FitSetupOptions& setup, IdentificationOptions* options);
+
+struct FitWorkflowOptions {
+  FitSetupOptions setup;
+  IdentificationOptions identification;  // inputs, initial state, solver; setup's text fields override
+  std::string command;                   // FIT.json "command": what ran the fit (the command line)
+  std::string tool = "shipfit";          // provenance: "<tool> fit to <trial files>"
+  WriteBackOptions write_back;           // source "" = FitSource(tool, trial files)
+  // Progress lines before the solve ("start: equation-error regression (...)"); null = none.
+  std::function<void(const std::string& line)> log;
+};
+
+struct FitWorkflowResult {
+  IdentificationSummary summary;
+  std::vector<double> parameters;          // fitted, internal convention, the model's order
+  std::vector<FittedCoefficient> fitted;   // stored convention
+  FitConfig config;                        // free set, bounds and priors as Identify() took them
+  std::string start_note;                  // "database values" | "equation-error regression (...)"
+  Database database;                       // the input database with the fitted values written back
+  Json report;                             // FIT.json
+};
+
+// Runs the whole fit: setup, optional regression start, Identify(), FIT.json and the write-back into
+// a copy of `database` (also when the fit did not converge: the caller decides whether to keep it).
+// The model is built from the ship and set with ModelOptions(). `set_name` "" = the ship's first.
+// Nothing is written to disk. @throws InputError as Identify() and the setup.
+void RunFitWorkflow(const Database& database, const std::string& ship_id, const std::string& set_name,
+                    const std::vector<Trial>& trials, const FitWorkflowOptions& options, FitWorkflowResult* result);
+
+// The FIT.json document of a finished fit (fit_report.cc): values, correlations and flagged pairs in
+// the stored convention, per-trial RMS, divergence and characteristics measured / re-simulated.
+Json FitReport(const Model& model, const Ship& ship, const CoefficientSet& set, const std::vector<Trial>& trials,
+               const IdentificationOptions& identification, const std::string& command, const std::string& start_note,
+               const IdentificationSummary& summary);
+
+}  // namespace shipfit
+
+#endif  // SHIPFIT_WORKFLOWS_FIT_H_

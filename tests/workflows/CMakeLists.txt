@@ -1,0 +1,2 @@
+file(GLOB SHIPFIT_WORKFLOW_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+shipfit_add_test(workflows_test SOURCES ${SHIPFIT_WORKFLOW_TESTS} DEPS shipfit::workflows)
