@@ -14,6 +14,7 @@
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/text.h"
+#include "shipfit/workflows/validation.h"
 
 namespace shipfit::gui {
 
@@ -659,17 +660,9 @@ void AppState::UpdateTrialCharacteristics() {
     trial_->characteristics_error = "the trial names no manoeuvre (no '# manoeuvre:' line)";
     return;
   }
-  // L and U0 as `shipfit characteristics` takes them: the ship's, else the file's comments, else
-  // (U0) the first surge sample.
-  double length = 0.0, speed = 0.0;
-  if (const Ship* s = ship()) {
-    length = s->Get("L").value_or(0.0);
-    speed = s->Get("U0").value_or(0.0);
-  }
-  double value = 0.0;
-  if (length <= 0 && ParseDouble(trial_->data.Comment("L_m"), &value)) length = value;
-  if (speed <= 0 && ParseDouble(trial_->data.Comment("U0_mps"), &value)) speed = value;
-  if (speed <= 0 && trial_->data.Has(Channel::kU)) speed = trial_->data[Channel::kU].front();
+  // L and U0 as `shipfit characteristics` takes them (TrialCharacteristicsScale).
+  const TrialScale scale = TrialCharacteristicsScale(trial_->data, ship(), 0.0, 0.0);
+  const double length = scale.length, speed = scale.speed;
   if (length <= 0 || speed <= 0) {
     trial_->characteristics_error = "open a database for L and U0";
     return;

@@ -281,28 +281,25 @@ class Trial(_Samples):
 
         manoeuvre: "turn:35", "zigzag:10/10", ... (default: the file's '# manoeuvre:' comment);
         length [m] and speed [m/s]: ship length and approach speed (default: the '# L_m:' and
-        '# U0_mps:' comments); execute_time [s]: overrides the file's.
+        '# U0_mps:' comments, else the first u sample); execute_time [s]: overrides the file's.
         """
         manoeuvre = manoeuvre or self.comment("manoeuvre")
         if not manoeuvre:
             raise InputError(f"{self.name}: give manoeuvre= (the trial has no '# manoeuvre:' comment)")
 
-        def number(value: Optional[float], key: str, what: str) -> float:
-            if value is not None:
-                return float(value)
-            text = self.comment(key)
-            try:
-                return float(text)
-            except ValueError:
-                raise InputError(f"{self.name}: give {what}= (the trial has no '# {key}:' comment)") from None
-
+        # L and U0 as `shipfit characteristics` takes them: the given values, else the '# L_m:' and
+        # '# U0_mps:' comments, else (U0) the first u sample or the speed over ground.
+        length_m, speed_mps = _shipfit.trial_scale(self._trajectory, float(length or 0.0), float(speed or 0.0))
+        for value, key, what in ((length_m, "L_m", "length"), (speed_mps, "U0_mps", "speed")):
+            if not value > 0:
+                raise InputError(f"{self.name}: give {what}= (the trial has no '# {key}:' comment)")
         traj = self._trajectory
         if execute_time is not None:
             # A copy with the execute time set: the trial itself is unchanged.
             traj = traj.copy()
             traj.execute_time = float(execute_time)
         result, _text = _shipfit.characteristics(
-            traj, manoeuvre, number(length, "L_m", "length"), number(speed, "U0_mps", "speed")
+            traj, manoeuvre, length_m, speed_mps
         )
         return result
 

@@ -13,6 +13,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <memory>
@@ -42,6 +44,7 @@
 #include "shipfit/workflows/analysis.h"
 #include "shipfit/workflows/fit.h"
 #include "shipfit/workflows/simulation.h"
+#include "shipfit/workflows/validation.h"
 #include "shipfit/workflows/verification.h"
 
 namespace py = pybind11;
@@ -54,7 +57,16 @@ py::object ToPython(const Json& j) {
   switch (j.type()) {
     case Json::Type::kNull: return py::none();
     case Json::Type::kBool: return py::bool_(j.AsBool());
-    case Json::Type::kNumber: return py::float_(j.AsNumber());
+    case Json::Type::kNumber: {
+      // As the JSON file holds it (core/json.cc writes 12 significant digits, non-finite as null),
+      // so that a returned dict equals json.load() of the command's file; integers as int.
+      const double v = j.AsNumber();
+      if (!std::isfinite(v)) return py::none();
+      char buf[40];
+      std::snprintf(buf, sizeof(buf), "%.12g", v);
+      if (std::strpbrk(buf, ".eE") == nullptr) return py::int_(std::strtoll(buf, nullptr, 10));
+      return py::float_(std::strtod(buf, nullptr));
+    }
     case Json::Type::kString: return py::str(j.AsString());
     case Json::Type::kArray: {
       py::list out;
@@ -768,6 +780,14 @@ PYBIND11_MODULE(_shipfit, m) {
         return py::make_tuple(ToPython(j), text);
       },
       py::arg("trajectory"), py::arg("manoeuvre"), py::arg("length"), py::arg("speed"));
+  m.def(
+      "trial_scale",
+      [](const Trajectory& traj, double length, double speed) {
+        const TrialScale scale = TrialCharacteristicsScale(traj, nullptr, length, speed);
+        return py::make_tuple(scale.length, scale.speed);
+      },
+      py::arg("trajectory"), py::arg("length"), py::arg("speed"),
+      "L and U0 as `shipfit characteristics` takes them (0 = unknown).");
   m.def("write_file_atomically", [](const std::string& path, const std::string& text) { WriteFileAtomically(path, text); },
         py::arg("path"), py::arg("text"));
 

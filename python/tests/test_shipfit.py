@@ -18,7 +18,8 @@ def _data_lines(csv_text):
 
 
 def _same_json(a, b, where=""):
-    """Equal as RUN.json writes them: numbers to the 12 significant digits of Json::Dump."""
+    """Equal to json.load() of the command's file: the same numbers (12 significant digits, as
+    Json::Dump writes them) of the same type (an integral value is an int, as json.load reads it)."""
     if isinstance(b, dict):
         assert isinstance(a, dict), where
         for k in b:
@@ -29,12 +30,9 @@ def _same_json(a, b, where=""):
         for i, (x, y) in enumerate(zip(a, b)):
             _same_json(x, y, f"{where}[{i}]")
     elif isinstance(b, bool) or b is None or isinstance(b, str):
-        if b is None and isinstance(a, float):
-            assert not math.isfinite(a), where  # non-finite numbers are written as null
-        else:
-            assert a == b, where
+        assert a == b, f"{where}: {a!r} vs {b!r}"
     else:
-        assert float("%.12g" % a) == float(b), f"{where}: {a!r} vs {b!r}"
+        assert type(a) is type(b) and a == b, f"{where}: {a!r} vs {b!r}"
 
 
 # ---- simulate ---------------------------------------------------------------------------------

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "commands/common.h"
 #include "commands/output_guard.h"
@@ -14,6 +15,7 @@
 #include "shipfit/core/file.h"
 #include "shipfit/core/text.h"
 #include "shipfit/trials/import.h"
+#include "shipfit/workflows/validation.h"
 
 namespace shipfit::tools {
 
@@ -86,34 +88,19 @@ int RunCharacteristics(const CharacteristicsArgs& args) {
   }
   const ManoeuvreSpec spec = ManoeuvreSpec::Parse(args.manoeuvre);
   CheckZigzagRudder(args.trial, trial, spec);
-  double length = args.length;
-  double speed = args.speed;
+  std::optional<Database> db;
+  const Ship* ship = nullptr;
   if (!args.ship.empty()) {
     const ShipReference ref = ParseShipReference(args.ship);
-    const Database db = ReadDatabase(ref.file);
-    const Ship& ship = db.FindShip(ref.id);
-    if (length <= 0) length = *ship.Get("L");
-    if (speed <= 0) speed = *ship.Get("U0");
+    db = ReadDatabase(ref.file);
+    ship = &db->FindShip(ref.id);
   }
-  if (length <= 0) {
-    double l = 0;
-    if (ParseDouble(trial.Comment("L_m"), &l)) length = l;
-  }
+  const TrialScale scale = TrialCharacteristicsScale(trial, ship, args.length, args.speed);
   // Without L the characteristics are still computed; the quantities relative to L and the IMO
   // criteria are then left out (they need L), and the summary says so.
-  const bool length_known = length > 0;
-  if (!length_known) length = 1.0;
-  if (speed <= 0) {
-    double u = 0;
-    if (ParseDouble(trial.Comment("U0_mps"), &u)) {
-      speed = u;
-    } else if (trial.Has(Channel::kU)) {
-      speed = trial[Channel::kU].front();
-    } else if (trial.Has(Channel::kX) && trial.Has(Channel::kY) && trial.size() > 2) {
-      speed = std::hypot(trial[Channel::kX][2] - trial[Channel::kX][0], trial[Channel::kY][2] - trial[Channel::kY][0]) /
-              (trial.t[2] - trial.t[0]);
-    }
-  }
+  const bool length_known = scale.length > 0;
+  const double length = length_known ? scale.length : 1.0;
+  const double speed = scale.speed;
   if (!(speed > 0)) throw InputError(args.trial + ": give --speed or --ship (the approach speed U0 is unknown)");
   std::string text;
   Json summary = ComputeCharacteristics(trial, spec, length, speed, &text);
