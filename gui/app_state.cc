@@ -14,7 +14,7 @@
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/text.h"
-#include "shipfit/workflows/validation.h"
+#include "shipfit/workflows/trial_analysis.h"
 
 namespace shipfit::gui {
 
@@ -660,17 +660,20 @@ void AppState::UpdateTrialCharacteristics() {
     trial_->characteristics_error = "the trial names no manoeuvre (no '# manoeuvre:' line)";
     return;
   }
-  // L and U0 as `shipfit characteristics` takes them (TrialCharacteristicsScale).
+  // As `shipfit characteristics` analyses a record (workflows/trial_analysis.h); the GUI wants the
+  // full set, so L and U0 must be known.
   const TrialScale scale = TrialCharacteristicsScale(trial_->data, ship(), 0.0, 0.0);
-  const double length = scale.length, speed = scale.speed;
-  if (length <= 0 || speed <= 0) {
+  if (scale.length <= 0 || scale.speed <= 0) {
     trial_->characteristics_error = "open a database for L and U0";
     return;
   }
   try {
-    std::string text;
-    trial_->characteristics =
-        ComputeCharacteristics(trial_->data, ManoeuvreSpec::Parse(trial_->manoeuvre), length, speed, &text);
+    TrialAnalysisOptions options;
+    options.file = trial_->path;
+    options.ship = ship();
+    TrialAnalysis analysis;
+    AnalyseTrial(trial_->data, ManoeuvreSpec::Parse(trial_->manoeuvre), options, &analysis);
+    trial_->characteristics = std::move(analysis.summary);
   } catch (const std::exception& e) {
     trial_->characteristics_error = e.what();
   }

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -282,25 +283,31 @@ class Trial(_Samples):
         manoeuvre: "turn:35", "zigzag:10/10", ... (default: the file's '# manoeuvre:' comment);
         length [m] and speed [m/s]: ship length and approach speed (default: the '# L_m:' and
         '# U0_mps:' comments, else the first u sample); execute_time [s]: overrides the file's.
+        Returns the dict of `shipfit characteristics --summary` (with "trial", "manoeuvre", "U0_mps",
+        "L_m"); without L the quantities relative to L and the IMO criteria are left out. A zigzag
+        whose rudder never reverses raises InputError; a rudder step far from the default execute
+        warns (warnings.warn), as the command does.
         """
         manoeuvre = manoeuvre or self.comment("manoeuvre")
         if not manoeuvre:
             raise InputError(f"{self.name}: give manoeuvre= (the trial has no '# manoeuvre:' comment)")
 
-        # L and U0 as `shipfit characteristics` takes them: the given values, else the '# L_m:' and
-        # '# U0_mps:' comments, else (U0) the first u sample or the speed over ground.
-        length_m, speed_mps = _shipfit.trial_scale(self._trajectory, float(length or 0.0), float(speed or 0.0))
-        for value, key, what in ((length_m, "L_m", "length"), (speed_mps, "U0_mps", "speed")):
-            if not value > 0:
-                raise InputError(f"{self.name}: give {what}= (the trial has no '# {key}:' comment)")
+        # As `shipfit characteristics` (workflows/trial_analysis.h): L and U0 given, else the '# L_m:'
+        # and '# U0_mps:' comments, else (U0) the first u sample or the speed over ground; without L
+        # the quantities relative to L and the IMO criteria are left out, as the command does.
+        _length, speed_mps = _shipfit.trial_scale(self._trajectory, float(length or 0.0), float(speed or 0.0))
+        if not speed_mps > 0:
+            raise InputError(f"{self.name}: give speed= (the trial has no '# U0_mps:' comment and no u or positions)")
         traj = self._trajectory
         if execute_time is not None:
             # A copy with the execute time set: the trial itself is unchanged.
             traj = traj.copy()
             traj.execute_time = float(execute_time)
-        result, _text = _shipfit.characteristics(
-            traj, manoeuvre, length_m, speed_mps
+        result, _text, warning = _shipfit.characteristics(
+            traj, manoeuvre, float(length or 0.0), float(speed or 0.0), self.name
         )
+        if warning:
+            warnings.warn(warning, stacklevel=2)
         return result
 
     def __repr__(self) -> str:

@@ -44,6 +44,7 @@
 #include "shipfit/workflows/analysis.h"
 #include "shipfit/workflows/fit.h"
 #include "shipfit/workflows/simulation.h"
+#include "shipfit/workflows/trial_analysis.h"
 #include "shipfit/workflows/validation.h"
 #include "shipfit/workflows/verification.h"
 
@@ -769,17 +770,21 @@ PYBIND11_MODULE(_shipfit, m) {
   m.def("trajectory_from_columns", &FromColumns, py::arg("columns"), py::arg("comments"), py::arg("execute_time"));
   m.def(
       "characteristics",
-      [](const Trajectory& traj, const std::string& manoeuvre, double length, double speed) {
+      [](const Trajectory& traj, const std::string& manoeuvre, double length, double speed, const std::string& file) {
         const ManoeuvreSpec spec = ManoeuvreSpec::Parse(manoeuvre);
-        std::string text;
-        Json j;
+        TrialAnalysisOptions options;
+        options.file = file;
+        options.length = length;
+        options.speed = speed;
+        TrialAnalysis analysis;
         {
           py::gil_scoped_release release;
-          j = ComputeCharacteristics(traj, spec, length, speed, &text);
+          AnalyseTrial(traj, spec, options, &analysis);
         }
-        return py::make_tuple(ToPython(j), text);
+        return py::make_tuple(ToPython(analysis.summary), analysis.text, ExecuteTimeWarning(file, traj));
       },
-      py::arg("trajectory"), py::arg("manoeuvre"), py::arg("length"), py::arg("speed"));
+      py::arg("trajectory"), py::arg("manoeuvre"), py::arg("length"), py::arg("speed"), py::arg("file"),
+      "`shipfit characteristics` of a record (workflows/trial_analysis.h): (summary, text, execute warning).");
   m.def(
       "trial_scale",
       [](const Trajectory& traj, double length, double speed) {

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import shipfit
-from conftest import KVLCC2, MARINER
+from conftest import KVLCC2, MARINER, SOURCE_DIR
 
 
 def _data_lines(csv_text):
@@ -435,3 +435,20 @@ def test_predict_equals_cli_pred_json(tool, tmp_path):
     cli = _cli_json(tool, ["predict", "--ship", MARINER, "--trial", str(trial), "--report", str(path)], path)
     ours = shipfit.predict(MARINER, [str(trial)])
     _same_document(ours, cli)
+
+
+# ---- trial characteristics --------------------------------------------------------------------
+def test_trial_characteristics_equal_cli_summary(tool, tmp_path):
+    trial_path = str(SOURCE_DIR / "trials" / "mariner" / "turn35.csv")
+    summary = tmp_path / "c.json"
+    cli = _cli_json(tool, ["characteristics", "--trial", trial_path, "--manoeuvre", "turn:35", "--length", "160.93",
+                           "--summary", str(summary)], summary)
+    ours = shipfit.Trial.read(trial_path).characteristics(manoeuvre="turn:35", length=160.93)
+    ours["trial"] = cli["trial"]  # the command names the file as given, Python by the trial's name
+    _same_document(ours, cli)
+
+
+def test_turn_analysed_as_zigzag_raises_the_cli_message():
+    trial = shipfit.Trial.read(str(SOURCE_DIR / "trials" / "mariner" / "turn35.csv"))
+    with pytest.raises(shipfit.InputError, match="the rudder never reverses"):
+        trial.characteristics(manoeuvre="zigzag:10/10")

@@ -24,27 +24,6 @@ double TrialApproachSpeed(const Trajectory& trial, double model_u0, std::string*
   return model_u0;
 }
 
-TrialScale TrialCharacteristicsScale(const Trajectory& trial, const Ship* ship, double length, double speed) {
-  TrialScale scale{length > 0 ? length : 0.0, speed > 0 ? speed : 0.0};
-  if (ship != nullptr) {
-    if (scale.length <= 0) scale.length = ship->Get("L").value_or(0.0);
-    if (scale.speed <= 0) scale.speed = ship->Get("U0").value_or(0.0);
-  }
-  double parsed = 0.0;
-  if (scale.length <= 0 && ParseDouble(trial.Comment("L_m"), &parsed) && parsed > 0) scale.length = parsed;
-  if (scale.speed <= 0 && ParseDouble(trial.Comment("U0_mps"), &parsed) && parsed > 0) scale.speed = parsed;
-  if (scale.speed <= 0 && trial.Has(Channel::kU) && trial[Channel::kU].front() > 0) {
-    scale.speed = trial[Channel::kU].front();
-  }
-  if (scale.speed <= 0 && trial.Has(Channel::kX) && trial.Has(Channel::kY) && trial.size() > 2) {
-    const double over_ground =
-        std::hypot(trial[Channel::kX][2] - trial[Channel::kX][0], trial[Channel::kY][2] - trial[Channel::kY][0]) /
-        (trial.t[2] - trial.t[0]);
-    if (over_ground > 0) scale.speed = over_ground;
-  }
-  return scale;
-}
-
 std::map<std::string, double> ReadUncertaintyStd(const std::string& path, const std::string& ship,
                                                  const std::string& set, const std::string& manoeuvre) {
   const Json j = Json::Parse(ReadFile(path), path);

@@ -19,7 +19,6 @@
 #include <string>
 #include <vector>
 
-#include "shipfit/coefficients/database.h"
 #include "shipfit/core/json.h"
 #include "shipfit/trials/trajectory.h"
 
@@ -30,15 +29,6 @@ namespace shipfit {
 // "ship's U0".
 double TrialApproachSpeed(const Trajectory& trial, double model_u0, std::string* source);
 
-// The length and approach speed a measured trial's characteristics are computed with (`shipfit
-// characteristics`, the GUI's trial panel): the given values when > 0, else the ship's L and U0
-// (when a ship is given), else the trial's "# L_m:" and "# U0_mps:" comments, else (U0) its first u
-// sample, else its speed over ground between the first and third position samples. 0 = unknown.
-struct TrialScale {
-  double length = 0.0;  // [m]
-  double speed = 0.0;   // [m/s]
-};
-TrialScale TrialCharacteristicsScale(const Trajectory& trial, const Ship* ship, double length, double speed);
 
 // The standard deviation per metric of a `shipfit uncertainty` UQ.json: "metrics" is an object
 // keyed by metric name, {"advance_m": {"mean", "std", "q025", "q975"}, ...}, or an array of such
