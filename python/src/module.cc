@@ -46,6 +46,7 @@
 #include "shipfit/workflows/simulation.h"
 #include "shipfit/workflows/trial_analysis.h"
 #include "shipfit/workflows/validation.h"
+#include "shipfit/workflows/fill.h"
 #include "shipfit/workflows/verification.h"
 
 namespace py = pybind11;

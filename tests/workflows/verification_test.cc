@@ -1,3 +1,4 @@
+#include "shipfit/workflows/fill.h"
 #include "shipfit/workflows/verification.h"
 
 #include <cmath>

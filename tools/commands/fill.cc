@@ -8,7 +8,7 @@
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
-#include "shipfit/workflows/verification.h"
+#include "shipfit/workflows/fill.h"
 
 namespace shipfit::tools {
 

@@ -1,6 +1,6 @@
-// The verification workflows: what `shipfit verify`, `shipfit gci` and `shipfit fill` compute and
-// write beyond their argument handling, so that the CLI and the Python package return the same
-// documents (docs/verification.md, docs/filling.md).
+// The verification workflows: what `shipfit verify` and `shipfit gci` compute and write beyond
+// their argument handling, so that the CLI and the Python package return the same documents
+// (docs/verification.md).
 //
 //   StepConvergenceOptions options;
 //   options.steps = ParseConvergenceSteps("0.4,0.8,1.6");   // fine, medium, coarse [s]
@@ -13,11 +13,6 @@
 //   ThreeSolutionResult gci;
 //   RunThreeSolutionStudy({0.9705, 0.96854, 0.96178, 2.0, 2.0}, ConvergenceOptions(), &gci);
 //   gci.document;     // GCI.json (ConvergenceStudyToJson)
-//
-//   FillWorkflowResult filled;
-//   RunFillWorkflow(database, "example-bare", ParseFillOptions(fill_text), &filled);
-//   filled.database;  // the input database with the ship filled (nothing written to disk)
-//   filled.document;  // what was filled, kept and is still missing, as JSON
 #ifndef SHIPFIT_WORKFLOWS_VERIFICATION_H_
 #define SHIPFIT_WORKFLOWS_VERIFICATION_H_
 
@@ -27,7 +22,6 @@
 
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/json.h"
-#include "shipfit/estimation/fill.h"
 #include "shipfit/manoeuvres/inputs.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
 #include "shipfit/models/model.h"
@@ -105,37 +99,6 @@ struct ThreeSolutionResult {
 // @throws InputError for a ratio <= 1, a non-finite value or Fs < 1.
 void RunThreeSolutionStudy(const ThreeSolutions& solutions, const ConvergenceOptions& options,
                            ThreeSolutionResult* result);
-
-// ---------------------------------------------------------------------------------------------
-// Filling a derivative set from the particulars (`shipfit fill`, docs/filling.md)
-
-// The settings as text, exactly as `shipfit fill` takes them.
-struct FillTextOptions {
-  std::string method;                        // clarke1983 | mmg; "" = the set's family chooses
-  std::string only;                          // NAME,NAME,...; "" = everything the method fills
-  std::string set;                           // "" = the first set, or a new one
-  std::string lift_slope = "helmbold";       // helmbold | prandtl
-  std::string mmg_nonlinear = "kijima1990";  // kijima1990 | yoshimura2012
-};
-
-// @throws InputError naming the option ("--method 'x'", "--only 'a,,b': empty name", "--only: ...").
-FillOptions ParseFillOptions(const FillTextOptions& text);
-
-struct FillWorkflowResult {
-  FillSummary summary;
-  Database database;   // the input database with the ship filled
-  std::string report;  // summary.FullReport(), what `shipfit fill` prints
-  Json document;       // FillSummaryToJson(summary)
-};
-
-// Fills ship `ship_id` ("" = the first ship) of a copy of `database`. Nothing is written to disk.
-// @throws InputError as FindShip() and FillShip().
-void RunFillWorkflow(const Database& database, const std::string& ship_id, const FillOptions& options,
-                     FillWorkflowResult* result);
-
-// {"method", "ship", "set", "created_set", "filled": [{"name", "particular", "value", "text",
-// "source", "note"}], "kept", "not_requested", "still_missing", "warnings", "notes"}.
-Json FillSummaryToJson(const FillSummary& summary);
 
 }  // namespace shipfit
 
