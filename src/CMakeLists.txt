@@ -2,6 +2,7 @@
 #   core <- coefficients <- models <- manoeuvres <- identification
 #   core <- integrators  <- manoeuvres
 #   core <- trials <- characteristics;  core <- verification
+#   identification, prediction, analysis, estimation, verification <- workflows (docs/architecture.md)
 foreach(module core coefficients trials integrators models characteristics verification manoeuvres
                identification estimation analysis prediction workflows plotting)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST SHIPFIT_EXCLUDE_MODULES)
