@@ -469,7 +469,7 @@ def fit(
     initial_state: str = "estimated",
     max_iterations: int = 100,
     step: float = 1.0,
-    threads: int = 1,
+    threads: int = 0,
     verbose: bool = False,
     *,
     fixed: Union[None, str, Iterable[str]] = None,
@@ -491,6 +491,8 @@ def fit(
     around the start value; prior_sigma: REL on every free coefficient. bounds: {name: (lo, hi)}
     in the set's stored convention. loss: none | huber:S | cauchy:S. start: database |
     regression. initial_state: estimated | measured | prior. step: largest RK4 step [s].
+    threads: Jacobian threads (0 = all cores, as ``shipfit fit``; 1 gives bit-for-bit the same
+    result on every machine).
     digits: significant digits of the values written into result.database (0: the shortest text
     that reads back to the same double; ``shipfit fit`` writes 7).
 

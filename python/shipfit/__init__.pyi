@@ -217,7 +217,7 @@ def fit(
     initial_state: str = "estimated",
     max_iterations: int = 100,
     step: float = 1.0,
-    threads: int = 1,
+    threads: int = 0,
     verbose: bool = False,
     *,
     fixed: _Names = None,

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "shipfit/analysis/manoeuvre_characteristics.h"
+#include "shipfit/core/threads.h"
 #include "shipfit/coefficients/database.h"
 #include "shipfit/coefficients/schema.h"
 #include "shipfit/core/angles.h"
@@ -364,7 +365,7 @@ py::dict Fit(const Database& db, const std::string& ship_id, const std::string& 
   }
   IdentificationOptions& identification = options.identification;
   identification.max_iterations = max_iterations;
-  identification.threads = threads;
+  identification.threads = ThreadCount(threads);
   identification.verbose = verbose;
   identification.inputs = Inputs(rpm, wind, current);
   if (!EnumFromString(kInitialStateModeTable, initial_state, &identification.initial_state)) {

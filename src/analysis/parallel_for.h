@@ -10,13 +10,13 @@
 #include <thread>
 #include <vector>
 
+#include "shipfit/core/threads.h"
+
 namespace shipfit::internal {
 
 // The number of worker threads to use: `requested` (0 = the hardware's), at most `jobs`, at least 1.
 inline int WorkerCount(int requested, int jobs) {
-  int n = requested;
-  if (n <= 0) n = static_cast<int>(std::thread::hardware_concurrency());
-  return std::max(1, std::min(n, jobs));
+  return std::max(1, std::min(ThreadCount(requested), jobs));
 }
 
 // Calls job(i, worker) for every i in [0, count) on `threads` workers (worker in [0, threads)).

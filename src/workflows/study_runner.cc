@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <utility>
 
 #include "shipfit/analysis/manoeuvre_characteristics.h"
@@ -11,6 +10,8 @@
 #include "shipfit/analysis/uncertainty.h"
 #include "shipfit/core/enum_table.h"
 #include "shipfit/core/error.h"
+#include "shipfit/core/threads.h"
+#include "shipfit/core/threads.h"
 #include "shipfit/core/text.h"
 #include "shipfit/manoeuvres/simulate.h"
 #include "shipfit/prediction/predict.h"
@@ -173,9 +174,7 @@ void RunFit(const Run& run) {
   options.setup.prior_sigma = f.prior_sigma;
   DefaultInputs(*c->db_model, &options.identification.inputs);
   options.identification.max_iterations = f.max_iterations;
-  options.identification.threads = run.options.threads > 0
-                                       ? run.options.threads
-                                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  options.identification.threads = ThreadCount(run.options.threads);
   options.identification.verbose = false;
   options.write_back.value_digits = 0;
   options.write_back.std_error_digits = 0;

@@ -50,7 +50,7 @@ void RegisterFit(CLI::App* cmd, FitArgs* args) {
   ThreadsOptions threads;
   threads.what = "Threads for the Jacobian evaluation";
   threads.min = 1;  // 0 has always been refused here
-  threads.note = "";
+  threads.note = "1 gives the same last digits on every machine";
   RegisterThreadsOption(cmd, args, threads);
   cmd->add_option("--out", args->out, "Tuned database to write (the whole database, fitted values marked)");
   cmd->add_flag("--in-place", args->in_place, "Rewrite the input database atomically (keeps FILE.bak)");

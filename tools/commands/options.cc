@@ -1,5 +1,7 @@
 #include "commands/options.h"
 
+#include "shipfit/core/threads.h"
+
 #include <algorithm>
 #include <thread>
 
@@ -77,10 +79,6 @@ void RegisterThreadsOption(CLI::App* command, ThreadsArgs* args, const ThreadsOp
       ->check(NumberRange(options.min, kMaxThreads));
 }
 
-int AllCores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
-
-void ResolveThreads(ThreadsArgs* args) {
-  if (args->threads == 0) args->threads = AllCores();
-}
+void ResolveThreads(ThreadsArgs* args) { args->threads = ThreadCount(args->threads); }
 
 }  // namespace shipfit::tools

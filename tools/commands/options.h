@@ -74,7 +74,7 @@ void RegisterOutOption(CLI::App* command, OutputArgs* args, const std::string& h
 void RegisterSummaryOption(CLI::App* command, OutputArgs* args, const std::string& help);
 
 // --threads N: worker threads, 0 (the default) = all cores, 1 = serial. The command table
-// (command.h) replaces 0 by AllCores() before the command runs.
+// (command.h) replaces 0 by all cores (ThreadCount, core/threads.h) before the command runs.
 struct ThreadsArgs {
   int threads = 0;
 };
@@ -87,9 +87,7 @@ struct ThreadsOptions {
 };
 void RegisterThreadsOption(CLI::App* command, ThreadsArgs* args, const ThreadsOptions& options = ThreadsOptions());
 
-// std::thread::hardware_concurrency(), at least 1.
-int AllCores();
-// threads 0 -> AllCores().
+// threads 0 -> all cores (core/threads.h).
 void ResolveThreads(ThreadsArgs* args);
 
 }  // namespace shipfit::tools
