@@ -1,7 +1,7 @@
 add_executable(shipfit_bench shipfit_bench.cc)
 target_link_libraries(shipfit_bench PRIVATE shipfit::manoeuvres benchmark::benchmark)
 target_compile_definitions(shipfit_bench PRIVATE SHIPFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-foreach(module identification analysis)
+foreach(module identification analysis workflows)
   if(TARGET shipfit_${module})
     target_link_libraries(shipfit_bench PRIVATE shipfit::${module})
     target_compile_definitions(shipfit_bench PRIVATE SHIPFIT_HAVE_${module})

@@ -1,6 +1,9 @@
 // shipfit_bench: Google Benchmark timings of the hot paths (docs/performance.md).
 //   BM_MarinerTurn35: 700 s turning circle of the shipped Mariner, Dormand-Prince, rtol 1e-6,
 //                     no file output.
+//   BM_MarinerTurn35Run: the same turn as `shipfit simulate` and shipfit.simulate() in Python run it
+//                     (RunManoeuvre: 1 s samples, the run file's comments, the characteristics
+//                     and RUN.json); the reference of the Python overhead (bench/python_overhead.py).
 //   BM_Kvlcc2Turn35:  120 s 35 deg turn of the KVLCC2 7 m MMG model, self-propelled (n = 11.85
 //                     rps), Dormand-Prince rtol 1e-6, no file output; compared with the same
 //                     equations under scipy solve_ivp RK45 rtol 1e-6 (bench/kvlcc2_scipy.py).
@@ -20,6 +23,9 @@
 #endif
 #ifdef SHIPFIT_HAVE_analysis
 #include "shipfit/analysis/uncertainty.h"
+#endif
+#ifdef SHIPFIT_HAVE_workflows
+#include "shipfit/workflows/simulation.h"
 #endif
 
 namespace shipfit {
@@ -48,6 +54,27 @@ void BM_MarinerTurn35(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(steps);
 }
 BENCHMARK(BM_MarinerTurn35)->Unit(benchmark::kMicrosecond);
+
+#ifdef SHIPFIT_HAVE_workflows
+void BM_MarinerTurn35Run(benchmark::State& state) {
+  const Database db = ReadDatabase(std::string(SHIPFIT_SOURCE_DIR) + "/coefficients/mariner.xml");
+  const Ship& ship = db.FindShip("");
+  const CoefficientSet& set = ship.FindSet("");
+  const std::shared_ptr<const Model> model = BuildModel(ship, set, ModelOptions());
+  const ManoeuvreSpec turn = ManoeuvreSpec::Parse("turn:35");
+  ManoeuvreRunOptions options;
+  options.simulation.integrator.type = IntegratorType::kDormandPrince;
+  options.simulation.integrator.tolerance = 1e-6;
+  options.simulation.duration = 700.0;
+  options.source = "coefficients/mariner.xml";
+  for (auto _ : state) {
+    ManoeuvreRunResult result;
+    RunManoeuvre(ship, set, *model, turn, options, &result);
+    benchmark::DoNotOptimize(result.run.t.data());
+  }
+}
+BENCHMARK(BM_MarinerTurn35Run)->Unit(benchmark::kMicrosecond);
+#endif
 
 void BM_Kvlcc2Turn35(benchmark::State& state) {
   const Database db = ReadDatabase(std::string(SHIPFIT_SOURCE_DIR) + "/coefficients/kvlcc2.xml");
