@@ -11,12 +11,12 @@
 #include "shipfit/core/enum_table.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/threads.h"
-#include "shipfit/core/threads.h"
 #include "shipfit/core/text.h"
 #include "shipfit/manoeuvres/simulate.h"
 #include "shipfit/prediction/predict.h"
 #include "shipfit/workflows/analysis.h"
 #include "shipfit/workflows/fit.h"
+#include "shipfit/workflows/trial_analysis.h"
 #include "shipfit/workflows/validation.h"
 
 namespace shipfit {
@@ -79,6 +79,7 @@ void Preflight(const Run& run) {
     StudyTrialResult r;
     r.u0 = TrialApproachSpeed(t.data, c->u0, &r.u0_source);
     try {
+      CheckZigzagRudder(t.path, t.data, t.spec);  // a turn analysed as a zigzag would "pass"
       r.measured_c = Characteristics(t.data, t.spec, c->length, r.u0);
     } catch (const InputError& e) {
       throw InputError(s.Where(t.line, "<trial file=\"" + t.file + "\">: " + e.what()));
@@ -325,6 +326,44 @@ void RunUncertainty(const Run& run, const StudyUncertainty& a) {
   c->uncertainties.push_back(std::move(r));
 }
 
+// The uncertainty analysis that gives U_SN for a trial's manoeuvre: the first of the same spec with
+// metrics; -1 when none.
+int UncertaintyFor(const StudyResult& result, const ManoeuvreSpec& spec) {
+  for (std::size_t k = 0; k < result.uncertainties.size(); ++k) {
+    const StudyUncertaintyResult& u = result.uncertainties[k];
+    if (u.a->spec.text == spec.text && u.data["metrics"].type() == Json::Type::kObject) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+// Every trial against its database and fitted predictions (Validate), after the uncertainties.
+void RunValidations(const Run& run) {
+  StudyResult& result = *run.c;
+  for (std::size_t k = 0; k < result.trials.size(); ++k) {
+    StudyTrialResult& r = result.trials[k];
+    const StudyTrial& t = run.study.trials[k];
+    ValidationOptions options;
+    options.metrics = ValidationMetrics({}, t.spec, r.db_c, r.measured_c);
+    options.data_uncertainty_percent = t.data_uncertainty_percent;
+    options.trial = t.path;
+    options.manoeuvre = t.spec.text;
+    options.u0 = r.u0;
+    options.u0_source = r.u0_source;
+    options.length = result.length;
+    r.validation_uncertainty = UncertaintyFor(result, t.spec);
+    const StudyUncertaintyResult* uq =
+        r.validation_uncertainty >= 0 ? &result.uncertainties[static_cast<std::size_t>(r.validation_uncertainty)]
+                                      : nullptr;
+    ValidationOptions db_options = options, fit_options = options;
+    if (uq != nullptr) {
+      const std::map<std::string, double> std_dev = UncertaintyStd(uq->data, "<uncertainty> of " + t.spec.text);
+      (uq->a->fitted ? fit_options : db_options).uncertainty_std = std_dev;
+    }
+    Validate(r.db_c, r.measured_c, db_options, &r.db_validation);
+    if (r.has_fit) Validate(r.fit_c, r.measured_c, fit_options, &r.fit_validation);
+  }
+}
+
 }  // namespace
 
 void RunStudy(const Study& study, const StudyOptions& options, StudyResult* result) {
@@ -347,6 +386,7 @@ void RunStudy(const Study& study, const StudyOptions& options, StudyResult* resu
     RunUncertainty(run, a);
     run.Progress("uncertainty of " + a.spec.text + (a.file.empty() ? "" : " (reused)"));
   }
+  RunValidations(run);
 }
 
 }  // namespace shipfit

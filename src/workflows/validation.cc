@@ -7,6 +7,8 @@
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/text.h"
+#include "shipfit/workflows/trial_analysis.h"
+#include "shipfit/workflows/verification.h"
 
 namespace shipfit {
 
@@ -34,13 +36,17 @@ std::map<std::string, double> ReadUncertaintyStd(const std::string& path, const 
                        "'");
     }
   }
-  const Json& metrics = j["metrics"];
+  return UncertaintyStd(j, path);
+}
+
+std::map<std::string, double> UncertaintyStd(const Json& document, const std::string& where) {
+  const Json& metrics = document["metrics"];
   std::map<std::string, double> out;
   auto add = [&](const std::string& name, const Json& entry) {
     const Json& std_dev = entry["std"];
     if (std_dev.IsNull() && entry.type() == Json::Type::kObject && entry.Has("std")) return;
     if (std_dev.type() != Json::Type::kNumber || !std::isfinite(std_dev.AsNumber()) || std_dev.AsNumber() < 0) {
-      throw InputError(path + ": metrics." + name + ".std must be a non-negative number");
+      throw InputError(where + ": metrics." + name + ".std must be a non-negative number");
     }
     out[name] = std_dev.AsNumber();
   };
@@ -50,14 +56,81 @@ std::map<std::string, double> ReadUncertaintyStd(const std::string& path, const 
     for (std::size_t i = 0; i < metrics.size(); ++i) {
       const Json& entry = metrics[i];
       if (entry["name"].type() != Json::Type::kString) {
-        throw InputError(path + ": metrics[" + std::to_string(i) + "] has no \"name\"");
+        throw InputError(where + ": metrics[" + std::to_string(i) + "] has no \"name\"");
       }
       add(entry["name"].AsString(), entry);
     }
   } else {
-    throw InputError(path + ": expected {\"metrics\": {\"<metric>\": {\"mean\", \"std\", \"q025\", \"q975\"}}}");
+    throw InputError(where + ": expected {\"metrics\": {\"<metric>\": {\"mean\", \"std\", \"q025\", \"q975\"}}}");
   }
   return out;
+}
+
+std::vector<std::string> DefaultValidationMetrics(const ManoeuvreSpec& spec) {
+  switch (spec.type) {
+    case ManoeuvreType::kTurn:
+      return {"advance_m", "transfer_m", "t90_s", "t180_s", "tactical_diameter_m"};
+    case ManoeuvreType::kZigzag:
+      return {"overshoots_deg_1", "overshoots_deg_2", "initial_turning_time_s", "period_s"};
+    case ManoeuvreType::kPullout:
+      return {"residual_yaw_rate_degps", "time_constant_s"};
+    case ManoeuvreType::kSpiral:
+    case ManoeuvreType::kRudderTable:
+      break;
+  }
+  return {};
+}
+
+std::vector<std::string> ValidationMetrics(const std::vector<std::string>& requested, const ManoeuvreSpec& spec,
+                                           const Json& predicted, const Json& measured) {
+  std::vector<std::string> names = requested.empty() ? DefaultValidationMetrics(spec) : requested;
+  const std::vector<std::string> defined = DefinedMetricNames(predicted);
+  CheckMetricsDefined(names, defined, spec);
+  if (names.empty()) {
+    const std::map<std::string, double> s_metrics = NumericMetrics(predicted);
+    const std::map<std::string, double> d_metrics = NumericMetrics(measured);
+    for (const std::string& name : defined) {
+      if (s_metrics.count(name) > 0 && d_metrics.count(name) > 0) names.push_back(name);
+    }
+  }
+  return names;
+}
+
+void RunValidation(const Ship& ship, const CoefficientSet& set, const Model& model, const Trajectory& trial,
+                   const ManoeuvreSpec& spec, const TrialValidationOptions& options, ValidationSummary* summary) {
+  CheckZigzagRudder(options.trial, trial, spec);  // a turn is no zigzag to validate
+  std::string u0_source;
+  const double u0 = TrialApproachSpeed(trial, model.design_speed(), &u0_source);
+  const double length = model.length();
+  std::string text;
+  const Json measured = ComputeCharacteristics(trial, spec, length, u0, &text);
+  SimulationConfig config = options.simulation;
+  config.approach_speed = u0;
+  std::string why;
+  if (!config.IsValid(&why)) throw InputError(why);
+  Trajectory run;
+  const SimulationStatus status = Simulate(model, spec, config, &run);
+  if (!status.ok()) {
+    throw InputError((options.source.empty() ? "" : options.source + ": ") + "ship '" + ship.id + "', set '" +
+                     set.name + "': " + status.message);
+  }
+  const Json predicted = ComputeCharacteristics(run, spec, length, u0, &text);
+  ValidationOptions validation;
+  validation.metrics = ValidationMetrics(options.metrics, spec, predicted, measured);
+  validation.uncertainty_std = options.uncertainty_std;
+  validation.data_uncertainty_percent = options.data_uncertainty_percent;
+  validation.ship = ship.id;
+  validation.set = set.name;
+  validation.trial = options.trial;
+  validation.manoeuvre = spec.text;
+  validation.u0 = u0;
+  validation.u0_source = u0_source;
+  validation.length = length;
+  validation.uncertainty_file = options.uncertainty_file;
+  Validate(predicted, measured, validation, summary);
+  summary->u0 = u0;
+  summary->u0_source = u0_source;
+  summary->length = length;
 }
 
 namespace {

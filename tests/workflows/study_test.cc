@@ -151,6 +151,39 @@ TEST(RunStudy, FitsAndPredictsASmallStudy) {
   EXPECT_TRUE(result.sensitivities[0].computed);
   EXPECT_EQ(result.sensitivities[0].data["elasticities"].size(), 1u);
   EXPECT_FALSE(lines.empty());
+
+  // The ITTC comparison of both predictions over the turn's five characteristics; no uncertainty
+  // analysis of turn:35 in this study, so E without U_V.
+  EXPECT_EQ(t.validation_uncertainty, -1);
+  ASSERT_EQ(t.db_validation.rows.size(), 5u);
+  ASSERT_EQ(t.fit_validation.rows.size(), 5u);
+  EXPECT_EQ(t.db_validation.rows[4].metric, "tactical_diameter_m");
+  EXPECT_EQ(*t.fit_validation.rows[4].predicted, fitted);
+  EXPECT_EQ(*t.fit_validation.rows[4].e, measured - fitted);
+  EXPECT_FALSE(t.fit_validation.rows[4].u_v.has_value());
+  EXPECT_EQ(t.db_validation.compared, 0);
+}
+
+TEST(RunStudy, AnUncertaintyOfTheTrialsManoeuvreGivesU_V) {
+  const std::string dir = testing::TempDir("workflows_study_uv");
+  const std::string path = dir + "/uv.xml";
+  Write(path, "<study ship=\"" + testing::SourcePath("coefficients/mariner.xml") +
+                  "\">\n"
+                  "<trial file=\"" + testing::SourcePath("trials/mariner/turn35.csv") +
+                  "\" manoeuvre=\"turn:35\" data_uncertainty_percent=\"2\"/>\n"
+                  "<uncertainty manoeuvre=\"turn:35\" sigma=\"0.05\" samples=\"40\" seed=\"3\" band_samples=\"0\"/>\n"
+                  "</study>\n");
+  StudyResult result;
+  RunStudy(ReadStudy(path), StudyOptions(), &result);
+  ASSERT_EQ(result.trials.size(), 1u);
+  const StudyTrialResult& t = result.trials[0];
+  EXPECT_EQ(t.validation_uncertainty, 0);
+  ASSERT_EQ(t.db_validation.rows.size(), 5u);
+  EXPECT_EQ(t.db_validation.compared, 5);
+  const ValidationRow& td = t.db_validation.rows[4];
+  const double std_dev = result.uncertainties[0].data["metrics"]["tactical_diameter_m"]["std"].AsNumber();
+  EXPECT_DOUBLE_EQ(*td.u_v, std::hypot(0.02 * std::abs(*td.measured), 2.0 * std_dev));
+  EXPECT_EQ(*td.validated, std::abs(*td.e) <= *td.u_v);
 }
 
 }  // namespace

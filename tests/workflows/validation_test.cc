@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include "shipfit/coefficients/database.h"
 #include "shipfit/core/error.h"
+#include "shipfit/models/model.h"
 #include "test_utilities/test_paths.h"
 
 namespace shipfit {
@@ -78,6 +80,69 @@ TEST(ReadUncertaintyStd, ObjectArrayAndMismatch) {
   ASSERT_EQ(stds.size(), 1u);
   EXPECT_EQ(stds.at("advance_m"), 2.5);
   EXPECT_THROW(ReadUncertaintyStd(path, "esso", "x", "turn:35"), InputError);
+}
+
+TEST(ValidationMetrics, DefaultsPerManoeuvreAndRequestedNamesChecked) {
+  EXPECT_EQ(DefaultValidationMetrics(ManoeuvreSpec::Parse("turn:35")),
+            (std::vector<std::string>{"advance_m", "transfer_m", "t90_s", "t180_s", "tactical_diameter_m"}));
+  EXPECT_EQ(DefaultValidationMetrics(ManoeuvreSpec::Parse("zigzag:10/10")).front(), "overshoots_deg_1");
+  EXPECT_TRUE(DefaultValidationMetrics(ManoeuvreSpec::Parse("spiral")).empty());
+  Json c = Json::Object();
+  c.Set("advance_m", 500.0).Set("transfer_m", 200.0).Set("t90_s", 60.0).Set("t180_s", 120.0);
+  c.Set("tactical_diameter_m", 900.0);
+  const ManoeuvreSpec turn = ManoeuvreSpec::Parse("turn:35");
+  EXPECT_EQ(ValidationMetrics({}, turn, c, c).size(), 5u);
+  EXPECT_EQ(ValidationMetrics({"t90_s"}, turn, c, c), std::vector<std::string>{"t90_s"});
+  EXPECT_THROW(ValidationMetrics({"bogus"}, turn, c, c), InputError);
+}
+
+TEST(RunValidation, TheTruthAgainstItsOwnNoisyTurnAgreesToAFewPerCent) {
+  // The shipped trials are simulations of this "truth" set with measurement noise.
+  const Database db = ReadDatabase(testing::SourcePath("trials/mariner/truth.xml"));
+  const Ship& ship = db.FindShip("");
+  const CoefficientSet& set = ship.FindSet("");
+  const std::shared_ptr<const Model> model = BuildModel(ship, set, ModelOptions());
+  const Trajectory trial = ReadTrajectoryCsv(testing::SourcePath("trials/mariner/turn35.csv"));
+  TrialValidationOptions options;
+  options.simulation.integrator.type = IntegratorType::kDormandPrince;
+  options.simulation.integrator.tolerance = 1e-8;
+  options.trial = "turn35.csv";
+  options.data_uncertainty_percent = 2.0;
+  options.uncertainty_std = {{"advance_m", 5.0}, {"tactical_diameter_m", 10.0}};
+  ValidationSummary summary;
+  RunValidation(ship, set, *model, trial, ManoeuvreSpec::Parse("turn:35"), options, &summary);
+  EXPECT_EQ(summary.length, *ship.Get("L"));
+  EXPECT_GT(summary.u0, 0.0);
+  ASSERT_EQ(summary.rows.size(), 5u);
+  EXPECT_EQ(summary.compared, 2);
+  for (const ValidationRow& r : summary.rows) {
+    ASSERT_TRUE(r.predicted && r.measured) << r.metric;
+    EXPECT_LT(std::abs(*r.error_percent), 2.0) << r.metric;
+    EXPECT_EQ(*r.e, *r.measured - *r.predicted) << r.metric;
+  }
+  EXPECT_EQ(summary.document["rows"].size(), 5u);
+  EXPECT_EQ(summary.document["U0_source"].AsString(), summary.u0_source);
+  // A turn is not a zigzag: refused before the run, naming the record.
+  try {
+    RunValidation(ship, set, *model, trial, ManoeuvreSpec::Parse("zigzag:10/10"), options, &summary);
+    FAIL() << "a turn validated as a zigzag";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("turn35.csv: the rudder never reverses"), std::string::npos) << e.what();
+  }
+}
+
+TEST(UncertaintyStd, NullStdIsLeftOutAndABadOneNamesTheDocument) {
+  Json doc = Json::Parse(R"({"metrics": {"advance_m": {"std": 2.5}, "t90_s": {"std": null}}})", "uq");
+  const std::map<std::string, double> s = UncertaintyStd(doc, "uq");
+  EXPECT_EQ(s.size(), 1u);
+  EXPECT_EQ(s.at("advance_m"), 2.5);
+  doc = Json::Parse(R"({"metrics": {"advance_m": {"std": -1}}})", "uq");
+  try {
+    UncertaintyStd(doc, "UQ.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "UQ.json: metrics.advance_m.std must be a non-negative number");
+  }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "shipfit/core/json.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
+#include "shipfit/workflows/validation.h"
 #include "shipfit/workflows/verification.h"
 
 namespace shipfit::tools {
@@ -23,12 +24,8 @@ using shipfit::DefinedMetricNames;
 // @throws InputError naming `option` on an empty name ("a,,b").
 std::vector<std::string> ParseNameList(const std::string& text, const std::string& option);
 
-// The characteristics compared by default in `shipfit validate`: for a turning circle those of
-// Table 4 of the second source paper (advance, transfer, T90, T180, tactical diameter); for a
-// zigzag the first two overshoots, the initial turning time and the period; for a pull-out the
-// residual yaw rate and the decay time constant. Empty for other manoeuvres (meaning: every
-// metric both records define).
-std::vector<std::string> DefaultValidationMetrics(const ManoeuvreSpec& spec);
+// The characteristics compared by default (shipfit/workflows/validation.h).
+using shipfit::DefaultValidationMetrics;
 
 // The value of `name` in NumericMetrics form, or nullptr when absent or not reached.
 const double* FindMetric(const std::map<std::string, double>& metrics, const std::string& name);

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "commands/metric_names.h"
 #include "commands/report_context.h"
 #include "shipfit/analysis/manoeuvre_characteristics.h"
 #include "shipfit/analysis/sensitivity.h"
@@ -26,14 +25,8 @@ std::string PredictionText(const TrialPrediction& p) {
          Num(p.heading_rms_deg, 3) + " deg (" + Esc(p.mode) + ")";
 }
 
-// The uncertainty of a metric for a trial's manoeuvre, if an uncertainty analysis covers it.
-const UncertaintyResult* UncertaintyFor(const Context& c, const ManoeuvreSpec& spec) {
-  for (const UncertaintyResult& u : c.uncertainties) {
-    if (u.a->spec.text == spec.text && u.data["metrics"].type() == Json::Type::kObject) return &u;
-  }
-  return nullptr;
-}
-
+// "-" for an absent value.
+Cell Value(const std::optional<double>& v, int digits) { return N(v ? Num(*v, digits) : "\xE2\x80\x93"); }
 
 }  // namespace
 
@@ -63,42 +56,31 @@ std::string ValidationSection(Context* c) {
       if (comment.find("SYNTHETIC") != std::string::npos) h += " " + html::Badge("info", "synthetic") + " " + Esc(comment) + ".";
     }
     h += "</p>\n";
-    const UncertaintyResult* uq = UncertaintyFor(*c, t.spec);
+    // The numbers are the study runner's ITTC comparison (workflows/validation.h), one per prediction.
+    const UncertaintyResult* uq =
+        r.validation_uncertainty >= 0 ? &c->uncertainties[static_cast<std::size_t>(r.validation_uncertainty)] : nullptr;
     const bool uq_fitted = uq != nullptr && uq->a->fitted;
-    std::vector<std::string> names = DefaultValidationMetrics(t.spec);
-    const std::map<std::string, double> d = NumericMetrics(r.measured_c), sdb = NumericMetrics(r.db_c),
-                                        sfit = r.has_fit ? NumericMetrics(r.fit_c) : std::map<std::string, double>();
-    if (names.empty()) {
-      for (const std::string& n : CharacteristicMetricNames(r.db_c)) {
-        if (FindMetric(d, n) != nullptr) names.push_back(n);
-      }
-    }
     std::vector<Cell> header = {"characteristic", N("measured D"), N("database S"), N("error")};
     if (r.has_fit) header.insert(header.end(), {N("fitted S"), N("error")});
     if (uq != nullptr) header.insert(header.end(), {N("U<sub>V</sub>"), "validated"});
     html::Table table(header);
     double worst = 0;
     std::string worst_name;
-    for (const std::string& n : names) {
+    for (std::size_t i = 0; i < r.db_validation.rows.size(); ++i) {
+      const ValidationRow& db = r.db_validation.rows[i];
+      const ValidationRow* fit = r.has_fit ? &r.fit_validation.rows[i] : nullptr;
       std::string unit;
-      const std::string label = plot::MetricLabel(n, &unit);
-      const double* dv = FindMetric(d, n);
-      const double* sv = FindMetric(sdb, n);
-      const double* fv = r.has_fit ? FindMetric(sfit, n) : nullptr;
-      auto err = [&](const double* s) { return dv && s && *dv != 0 ? 100 * (*s - *dv) / *dv : kNaN; };
-      std::vector<Cell> row = {Esc(label) + (unit.empty() ? "" : " [" + Esc(unit) + "]"), N(dv ? Num(*dv, 5) : "\xE2\x80\x93"),
-                               N(sv ? Num(*sv, 5) : "\xE2\x80\x93"), N(html::Percent(err(sv)))};
-      if (std::isfinite(err(sv)) && std::abs(err(sv)) > worst) worst = std::abs(err(sv)), worst_name = label;
-      if (r.has_fit) row.insert(row.end(), {N(fv ? Num(*fv, 5) : "\xE2\x80\x93"), N(html::Percent(err(fv)))});
+      const std::string label = plot::MetricLabel(db.metric, &unit);
+      const double db_error = db.error_percent.value_or(kNaN);
+      std::vector<Cell> row = {Esc(label) + (unit.empty() ? "" : " [" + Esc(unit) + "]"), Value(db.measured, 5),
+                               Value(db.predicted, 5), N(html::Percent(db_error))};
+      if (std::isfinite(db_error) && std::abs(db_error) > worst) worst = std::abs(db_error), worst_name = label;
+      if (fit != nullptr) row.insert(row.end(), {Value(fit->predicted, 5), N(html::Percent(fit->error_percent.value_or(kNaN)))});
       if (uq != nullptr) {
-        const Json& m = uq->data["metrics"][n];
-        const double sd = JNum(m, "std");
-        const double* s = uq_fitted ? fv : sv;
-        if (dv && s && std::isfinite(sd)) {
-          const double u_v = std::hypot(t.data_uncertainty_percent / 100 * std::abs(*dv), kCoverage * sd);
-          const bool ok = std::abs(*dv - *s) <= u_v;
-          row.push_back(N(Num(u_v, 3)));
-          row.push_back(html::Badge(ok ? "pass" : "fail", ok ? "yes" : "no"));
+        const ValidationRow* compared = uq_fitted ? fit : &db;
+        if (compared != nullptr && compared->u_v) {
+          row.push_back(N(Num(*compared->u_v, 3)));
+          row.push_back(html::Badge(*compared->validated ? "pass" : "fail", *compared->validated ? "yes" : "no"));
         } else {
           row.insert(row.end(), {N("\xE2\x80\x93"), "\xE2\x80\x93"});
         }

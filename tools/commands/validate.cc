@@ -35,21 +35,6 @@ constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
 
 // The requested characteristics, else the manoeuvre's defaults, else every metric both records
 // define. @throws InputError naming a metric the manoeuvre does not define.
-std::vector<std::string> MetricsToCompare(const std::vector<std::string>& requested, const ManoeuvreSpec& spec,
-                                          const Json& predicted, const Json& measured) {
-  std::vector<std::string> names = requested.empty() ? DefaultValidationMetrics(spec) : requested;
-  const std::vector<std::string> defined = DefinedMetricNames(predicted);
-  CheckMetricsDefined(names, defined, spec);
-  if (names.empty()) {
-    const std::map<std::string, double> s_metrics = NumericMetrics(predicted);
-    const std::map<std::string, double> d_metrics = NumericMetrics(measured);
-    for (const std::string& name : defined) {
-      if (FindMetric(s_metrics, name) != nullptr && FindMetric(d_metrics, name) != nullptr) names.push_back(name);
-    }
-  }
-  return names;
-}
-
 // The table of Table 4 of the second source paper, with E, U_SN, U_V and the comparison.
 std::string Table(const ValidationSummary& summary) {
   std::string table;
@@ -110,59 +95,33 @@ int RunValidate(const ValidateArgs& args) {
   const CoefficientSet& set = *loaded.set;
   const Model& model = *loaded.model;
   CheckRudderLimit(spec, loaded);
-  const std::map<std::string, double> uncertainty =
-      args.uncertainty.empty() ? std::map<std::string, double>()
-                               : ReadUncertaintyStd(args.uncertainty, ship.id, set.name, spec.text);
-  std::string u0_source;
-  const double u0 = TrialApproachSpeed(trial, model.design_speed(), &u0_source);
-  const double length = model.length();
-
-  // Measured characteristics first: a trial that does not fit the manoeuvre fails before the run.
-  std::string measured_text;
-  const Json measured = ComputeCharacteristics(trial, spec, length, u0, &measured_text);
-
-  SimulationConfig config;
-  config.inputs = ParseInputOptions(args.inputs);
-  config.integrator.type = IntegratorType::kDormandPrince;
-  config.integrator.tolerance = args.tolerance;
-  config.approach_speed = u0;
-  std::string why;
-  if (!config.IsValid(&why)) throw InputError(why);
-  Trajectory run;
-  const SimulationStatus status = Simulate(model, spec, config, &run);
-  if (!status.ok()) {
-    throw InputError(loaded.file + ": ship '" + ship.id + "', set '" + set.name + "': " + status.message);
+  TrialValidationOptions options;
+  options.simulation.inputs = ParseInputOptions(args.inputs);
+  options.simulation.integrator.type = IntegratorType::kDormandPrince;
+  options.simulation.integrator.tolerance = args.tolerance;
+  options.metrics = requested;
+  if (!args.uncertainty.empty()) {
+    options.uncertainty_std = ReadUncertaintyStd(args.uncertainty, ship.id, set.name, spec.text);
   }
-  std::string predicted_text;
-  const Json predicted = ComputeCharacteristics(run, spec, length, u0, &predicted_text);
-
-  ValidationOptions options;
-  options.metrics = MetricsToCompare(requested, spec, predicted, measured);
-  options.uncertainty_std = uncertainty;
   options.data_uncertainty_percent = args.data_uncertainty_percent;
-  options.ship = ship.id;
-  options.set = set.name;
   options.trial = args.trial;
-  options.manoeuvre = spec.text;
-  options.u0 = u0;
-  options.u0_source = u0_source;
-  options.length = length;
   options.uncertainty_file = args.uncertainty;
+  options.source = loaded.file;
   ValidationSummary summary;
-  Validate(predicted, measured, options, &summary);
+  RunValidation(ship, set, model, trial, spec, options, &summary);
   if (!args.summary.empty()) WriteFileAtomically(args.summary, summary.document.Dump() + "\n");
 
   std::printf("%s: %s, %s against %s\n", ship.name.empty() ? ship.id.c_str() : ship.name.c_str(), set.name.c_str(),
               spec.Describe().c_str(), args.trial.c_str());
-  std::printf("U0 = %.4f m/s (%s), L = %.2f m; error %% = (S - D)/D * 100, E = D - S\n", u0, u0_source.c_str(),
-              length);
+  std::printf("U0 = %.4f m/s (%s), L = %.2f m; error %% = (S - D)/D * 100, E = D - S\n", summary.u0,
+              summary.u0_source.c_str(), summary.length);
   std::printf("%s", Table(summary).c_str());
   if (args.uncertainty.empty()) {
     std::printf("  no --uncertainty: E is given, U_V and the validation comparison are not\n");
   } else {
     std::printf("  U_SN = %.0f std from %s, U_D = %s %% of |D|: %d of %d compared characteristics validated "
                 "(|E| <= U_V)\n",
-                options.coverage_factor, args.uncertainty.c_str(),
+                ValidationOptions().coverage_factor, args.uncertainty.c_str(),
                 FormatDouble(args.data_uncertainty_percent).c_str(), summary.validated, summary.compared);
   }
   if (!args.summary.empty()) std::printf("wrote %s\n", args.summary.c_str());

@@ -34,6 +34,7 @@
 #include "shipfit/models/model.h"
 #include "shipfit/prediction/predict.h"
 #include "shipfit/trials/trajectory.h"
+#include "shipfit/workflows/validation.h"
 
 namespace shipfit {
 
@@ -177,6 +178,12 @@ struct StudyTrialResult {
   // Prediction from the trial's measured initial state with its recorded inputs (shipfit predict).
   std::optional<TrialPrediction> db_prediction, fit_prediction;
   std::string prediction_error;
+  // The ITTC comparison (Validate(), as `shipfit validate`) of the database and the fitted
+  // prediction with the record, over ValidationMetrics(). U_V where an uncertainty analysis of the
+  // same manoeuvre exists, on the prediction of the coefficients it was made around
+  // (`validation_uncertainty` is its index in StudyResult::uncertainties, -1 = none).
+  ValidationSummary db_validation, fit_validation;
+  int validation_uncertainty = -1;
 };
 
 struct StudySensitivityResult {

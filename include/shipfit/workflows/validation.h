@@ -19,7 +19,11 @@
 #include <string>
 #include <vector>
 
+#include "shipfit/coefficients/database.h"
 #include "shipfit/core/json.h"
+#include "shipfit/manoeuvres/manoeuvre.h"
+#include "shipfit/manoeuvres/simulate.h"
+#include "shipfit/models/model.h"
 #include "shipfit/trials/trajectory.h"
 
 namespace shipfit {
@@ -36,6 +40,20 @@ double TrialApproachSpeed(const Trajectory& trial, double model_u0, std::string*
 // file names its ship, set or manoeuvre, they must be these. @throws InputError naming the file.
 std::map<std::string, double> ReadUncertaintyStd(const std::string& path, const std::string& ship,
                                                  const std::string& set, const std::string& manoeuvre);
+// The same from a UQ.json document already read (`where` names it in messages).
+std::map<std::string, double> UncertaintyStd(const Json& document, const std::string& where);
+
+// The characteristics compared by default: for a turning circle those of Table 4 of the second
+// source paper (advance, transfer, T90, T180, tactical diameter); for a zigzag the first two
+// overshoots, the initial turning time and the period; for a pull-out the residual yaw rate and the
+// decay time constant. Empty for other manoeuvres (meaning: every metric both records define).
+std::vector<std::string> DefaultValidationMetrics(const ManoeuvreSpec& spec);
+
+// The characteristics `shipfit validate` and the study report compare: `requested`, else
+// DefaultValidationMetrics(spec), else every metric both characteristics define with a value.
+// @throws InputError naming a requested metric the characteristics do not define.
+std::vector<std::string> ValidationMetrics(const std::vector<std::string>& requested, const ManoeuvreSpec& spec,
+                                           const Json& predicted, const Json& measured);
 
 struct ValidationOptions {
   // The characteristics compared, in this order (NumericMetrics names: advance_m, overshoots_deg_1).
@@ -60,6 +78,9 @@ struct ValidationRow {
 };
 
 struct ValidationSummary {
+  double u0 = 0.0;            // [m/s] the approach speed simulated (RunValidation)
+  std::string u0_source;      // TrialApproachSpeed()
+  double length = 0.0;        // [m]
   std::vector<ValidationRow> rows;
   int compared = 0;   // rows with U_V
   int validated = 0;  // of those, |E| <= U_V
@@ -70,6 +91,23 @@ struct ValidationSummary {
 // A metric absent from either gives a row without E.
 void Validate(const Json& predicted, const Json& measured, const ValidationOptions& options,
               ValidationSummary* summary);
+
+struct TrialValidationOptions {
+  SimulationConfig simulation;                    // integrator and inputs; the approach speed is the trial's
+  std::vector<std::string> metrics;               // requested; empty = ValidationMetrics()'s defaults
+  std::map<std::string, double> uncertainty_std;  // UQ.json std per metric (ReadUncertaintyStd)
+  double data_uncertainty_percent = 0.0;
+  std::string trial;                              // the trial's name in the document
+  std::string uncertainty_file;                   // the document's "uncertainty" ("" = null)
+  std::string source;                             // the database file, for messages
+};
+
+// `shipfit validate`: the trial's characteristics (D), the manoeuvre simulated at the trial's
+// approach speed (S) and Validate(). The measured characteristics come first: a trial that does not
+// fit the manoeuvre fails before the run. @throws InputError naming the trial, the metric, or the
+// ship and set of a simulation that fails.
+void RunValidation(const Ship& ship, const CoefficientSet& set, const Model& model, const Trajectory& trial,
+                   const ManoeuvreSpec& spec, const TrialValidationOptions& options, ValidationSummary* summary);
 
 }  // namespace shipfit
 
