@@ -19,10 +19,11 @@ constexpr double kFlaggedCorrelation = 0.95;
 
 Json CoefficientsJson(const Model& model, const IdentificationSummary& summary) {
   Json coefficients = Json::Array();
-  for (const auto& e : summary.coefficients) {
-    const double sign = model.ConventionSign(e.index);
+  const std::vector<FittedCoefficient> stored = FittedCoefficients(model, summary);
+  for (std::size_t k = 0; k < summary.coefficients.size(); ++k) {
+    const CoefficientEstimate& e = summary.coefficients[k];
     Json c = Json::Object();
-    c.Set("name", e.name).Set("start", e.start * sign).Set("value", e.value * sign);
+    c.Set("name", e.name).Set("start", stored[k].start).Set("value", stored[k].value);
     c.Set("std_error", e.std_error >= 0 ? Json(e.std_error) : Json());
     c.Set("relative_change", e.start != 0 ? Json((e.value - e.start) / e.start) : Json());
     c.Set("relative_std_error", e.std_error >= 0 && e.value != 0 ? Json(e.std_error / std::abs(e.value)) : Json());
@@ -44,24 +45,19 @@ Json CorrelationJson(const Model& model, const IdentificationSummary& summary) {
   correlation.Set("names", names);
   Json matrix = Json::Array();
   Json flagged = Json::Array();
-  if (summary.covariance_ok) {
-    const int n = static_cast<int>(summary.coefficients.size());
-    for (int a = 0; a < n; ++a) {
-      std::vector<double> row;
-      for (int b = 0; b < n; ++b) {
-        // Correlation in the stored convention: flip with the product of signs.
-        const double s = model.ConventionSign(summary.coefficients[a].index) *
-                         model.ConventionSign(summary.coefficients[b].index);
-        row.push_back(s * summary.correlation(a, b));
-        if (b > a && std::abs(summary.correlation(a, b)) > kFlaggedCorrelation) {
-          flagged.Push(Json::Object()
-                           .Set("a", summary.coefficients[a].name)
-                           .Set("b", summary.coefficients[b].name)
-                           .Set("rho", s * summary.correlation(a, b)));
-        }
+  const Eigen::MatrixXd rho = StoredCorrelation(model, summary);
+  for (Eigen::Index a = 0; a < rho.rows(); ++a) {
+    std::vector<double> row;
+    for (Eigen::Index b = 0; b < rho.cols(); ++b) {
+      row.push_back(rho(a, b));
+      if (b > a && std::abs(rho(a, b)) > kFlaggedCorrelation) {
+        flagged.Push(Json::Object()
+                         .Set("a", summary.coefficients[static_cast<std::size_t>(a)].name)
+                         .Set("b", summary.coefficients[static_cast<std::size_t>(b)].name)
+                         .Set("rho", rho(a, b)));
       }
-      matrix.Push(Json(row));
     }
+    matrix.Push(Json(row));
   }
   correlation.Set("matrix", matrix);
   correlation.Set("flagged_pairs", flagged);

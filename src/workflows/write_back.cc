@@ -31,6 +31,20 @@ std::vector<FittedCoefficient> FittedCoefficients(const Model& model, const Iden
   return out;
 }
 
+Eigen::MatrixXd StoredCorrelation(const Model& model, const IdentificationSummary& summary) {
+  if (!summary.covariance_ok) return Eigen::MatrixXd();
+  const Eigen::Index n = static_cast<Eigen::Index>(summary.coefficients.size());
+  Eigen::MatrixXd rho(n, n);
+  for (Eigen::Index a = 0; a < n; ++a) {
+    for (Eigen::Index b = 0; b < n; ++b) {
+      rho(a, b) = model.ConventionSign(summary.coefficients[static_cast<std::size_t>(a)].index) *
+                  model.ConventionSign(summary.coefficients[static_cast<std::size_t>(b)].index) *
+                  summary.correlation(a, b);
+    }
+  }
+  return rho;
+}
+
 void WriteBack(const std::vector<FittedCoefficient>& fitted, const WriteBackOptions& options, CoefficientSet* set) {
   for (const FittedCoefficient& f : fitted) {
     if (set->Find(f.name) == nullptr) {

@@ -8,6 +8,7 @@
 #include "commands/report_context.h"
 #include "shipfit/core/enum_table.h"
 #include "shipfit/core/text.h"
+#include "shipfit/workflows/write_back.h"
 
 namespace shipfit::tools::report {
 
@@ -19,13 +20,11 @@ std::string CorrelationTable(const Context& c) {
   std::vector<Cell> header = {""};
   for (const auto& e : c.fit.coefficients) header.push_back("<code>" + Esc(e.name) + "</code>");
   html::Table t(header, "correlation");
+  const Eigen::MatrixXd stored = StoredCorrelation(*c.db_model, c.fit);  // as FIT.json
   for (int a = 0; a < n; ++a) {
     std::vector<Cell> row = {"<code>" + Esc(c.fit.coefficients[static_cast<std::size_t>(a)].name) + "</code>"};
     for (int b = 0; b < n; ++b) {
-      // Stored convention, as FIT.json.
-      const double s = c.db_model->ConventionSign(c.fit.coefficients[static_cast<std::size_t>(a)].index) *
-                       c.db_model->ConventionSign(c.fit.coefficients[static_cast<std::size_t>(b)].index);
-      const double rho = s * c.fit.correlation(a, b);
+      const double rho = stored(a, b);
       const double alpha = std::min(1.0, std::abs(rho));
       // Okabe-Ito blue for positive, vermillion for negative correlations.
       const char* rgb = rho >= 0 ? "0,114,178" : "213,94,0";
@@ -80,8 +79,9 @@ std::string FitCoefficients(const Context* c, std::vector<std::string>* out_warn
                               N("change"), "note"};
   if (ref) header.insert(header.end() - 1, {N(Esc(c->study.reference->label)), N("(fitted \xE2\x88\x92 ref)/\xCF\x83")});
   html::Table coefs(header);
-  for (const CoefficientEstimate& e : f.coefficients) {
-    const double sign = c->db_model->ConventionSign(e.index);
+  const std::vector<FittedCoefficient> stored = FittedCoefficients(*c->db_model, f);
+  for (std::size_t k = 0; k < f.coefficients.size(); ++k) {
+    const CoefficientEstimate& e = f.coefficients[k];
     const double rel = e.std_error >= 0 && e.value != 0 ? e.std_error / std::abs(e.value) : kNaN;
     std::string note;
     if (e.at_bound) note += html::Badge("warn", "at bound") + " ";
@@ -96,14 +96,14 @@ std::string FitCoefficients(const Context* c, std::vector<std::string>* out_warn
       warnings.push_back("<code>" + Esc(e.name) + "</code> is prior-dominated (posterior/prior sigma " +
                          Num(e.posterior_prior_ratio, 2) + ")");
     }
-    std::vector<Cell> row = {"<code>" + Esc(e.name) + "</code>", N(Num(e.start * sign, 5)), N("<b>" + Num(e.value * sign, 5) + "</b>"),
+    std::vector<Cell> row = {"<code>" + Esc(e.name) + "</code>", N(Num(stored[k].start, 5)), N("<b>" + Num(stored[k].value, 5) + "</b>"),
                              N(e.std_error >= 0 ? Num(e.std_error, 3) : "n/a"),
                              N(std::isfinite(rel) ? html::Fixed(100 * rel, 2) + "\xC2\xA0%" : "\xE2\x80\x93"),
                              N(e.start != 0 ? html::Percent(100 * (e.value - e.start) / e.start) : "\xE2\x80\x93"), note};
     if (ref) {
       const Coefficient* rc = ref_set->Find(e.name);
       const double rv = rc != nullptr ? rc->value() : kNaN;
-      const double z = rc != nullptr && e.std_error > 0 ? (e.value * sign - rv) / e.std_error : kNaN;
+      const double z = rc != nullptr && e.std_error > 0 ? (stored[k].value - rv) / e.std_error : kNaN;
       row.insert(row.end() - 1, {N(Num(rv, 5)), N(html::Fixed(z, 1))});
     }
     coefs.Row(row);
@@ -135,12 +135,11 @@ std::string FitIdentifiability(Context* c, std::vector<std::string> warnings) {
                        " (&gt; " + Num(kConditionLimit, 2) + ")");
   }
   if (f.covariance_ok) {
+    const Eigen::MatrixXd correlation = StoredCorrelation(*c->db_model, f);
     const int n = static_cast<int>(f.coefficients.size());
     for (int a = 0; a < n; ++a) {
       for (int b = a + 1; b < n; ++b) {
-        const double s = c->db_model->ConventionSign(f.coefficients[static_cast<std::size_t>(a)].index) *
-                         c->db_model->ConventionSign(f.coefficients[static_cast<std::size_t>(b)].index);
-        const double rho = s * f.correlation(a, b);
+        const double rho = correlation(a, b);
         if (std::abs(rho) > kCorrelationLimit) {
           warnings.push_back("<code>" + Esc(f.coefficients[static_cast<std::size_t>(a)].name) + "</code> and <code>" +
                              Esc(f.coefficients[static_cast<std::size_t>(b)].name) + "</code> are correlated: \xCF\x81 = " +

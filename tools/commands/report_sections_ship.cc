@@ -8,6 +8,7 @@
 
 #include "commands/metric_names.h"
 #include "commands/report_context.h"
+#include "shipfit/workflows/write_back.h"
 #include "shipfit/analysis/manoeuvre_characteristics.h"
 #include "shipfit/analysis/sensitivity.h"
 #include "shipfit/core/enum_table.h"
@@ -76,8 +77,10 @@ std::string ShipSection(const Context& c) {
        Esc(EnumToString(kRigidBodyTermsTable, set.rigid_body)) + " rigid-body terms, rudder data positive to " +
        Esc(EnumToString(kRudderSignTable, set.rudder_sign)) + "; prime (non-dimensional) values as stored in the "
        "database" + (c.has_fit ? ", with the fitted values of this study" : "") + ".</p>\n";
-  std::map<std::string, const CoefficientEstimate*> fitted;
-  for (const CoefficientEstimate& e : c.fit.coefficients) fitted[e.name] = &e;
+  // The fitted values in the set's own convention, as FIT.json writes them.
+  const std::vector<FittedCoefficient> stored = FittedCoefficients(*c.db_model, c.fit);
+  std::map<std::string, const FittedCoefficient*> fitted;
+  for (const FittedCoefficient& f : stored) fitted[f.name] = &f;
   std::vector<Cell> header = {"coefficient", N("value"), N("std error"), "provenance", "source"};
   if (c.has_fit) header.insert(header.end(), {N("fitted"), N("\xC2\xB1 std error"), N("change")});
   html::Table coefs(header, "wide");
@@ -89,9 +92,8 @@ std::string ShipSection(const Context& c) {
     if (c.has_fit) {
       const auto it = fitted.find(k.name);
       if (it != fitted.end()) {
-        const CoefficientEstimate& e = *it->second;
-        const double sign = c.db_model->ConventionSign(e.index);
-        row.push_back(N("<b>" + Num(e.value * sign, 5) + "</b>"));
+        const FittedCoefficient& e = *it->second;
+        row.push_back(N("<b>" + Num(e.value, 5) + "</b>"));
         row.push_back(N(e.std_error >= 0 ? Num(e.std_error, 3) : "n/a"));
         row.push_back(N(e.start != 0 ? html::Percent(100 * (e.value - e.start) / e.start) : "\xE2\x80\x93"));
       } else {

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "shipfit/coefficients/database.h"
 #include "shipfit/identification/identify.h"
 #include "shipfit/models/model.h"
@@ -31,6 +33,10 @@ struct FittedCoefficient {
 
 // The fit's estimates in the stored convention, in the summary's order.
 std::vector<FittedCoefficient> FittedCoefficients(const Model& model, const IdentificationSummary& summary);
+
+// The fit's correlation matrix in the stored convention (rows and columns in the summary's order:
+// entry (a, b) flips with the product of the two convention signs); 0 x 0 without a covariance.
+Eigen::MatrixXd StoredCorrelation(const Model& model, const IdentificationSummary& summary);
 
 struct WriteBackOptions {
   // Significant digits of the written value and standard error text; 0 writes the shortest text
