@@ -80,6 +80,10 @@ InputSchedule ParseInputOptions(const InputArgs& args) {
 }
 
 
+std::vector<std::string> NamesOrAll(const std::string& text) {
+  return Trim(text) == "all" ? std::vector<std::string>() : SplitNames(text);
+}
+
 std::string RudderTableOf(const std::string& manoeuvre) {
   const std::string spec = Trim(manoeuvre);
   return spec.rfind("rudder:", 0) == 0 ? Trim(spec.substr(7)) : std::string();

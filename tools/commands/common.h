@@ -3,6 +3,7 @@
 #define SHIPFIT_TOOLS_COMMANDS_COMMON_H_
 
 #include <string>
+#include <vector>
 
 #include <memory>
 
@@ -49,6 +50,9 @@ struct InputArgs {
 void RegisterInputOptions(CLI::App* command, InputArgs* args);
 // @throws InputError naming the option on text that does not parse or is out of range.
 InputSchedule ParseInputOptions(const InputArgs& args);
+
+// "A, B ,C" -> {"A", "B", "C"}; "all" or "" -> {} (everything): --coefficients, --metrics.
+std::vector<std::string> NamesOrAll(const std::string& text);
 
 // The rudder table FILE of a manoeuvre spec "rudder:FILE" (an input of the command), else "".
 std::string RudderTableOf(const std::string& manoeuvre);

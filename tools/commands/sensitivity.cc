@@ -17,15 +17,6 @@
 
 namespace shipfit::tools {
 
-namespace {
-
-// "A, B ,C" -> {"A", "B", "C"}; "all" or "" -> {} (everything).
-std::vector<std::string> NameList(const std::string& text) {
-  return Trim(text) == "all" ? std::vector<std::string>() : SplitNames(text);
-}
-
-}  // namespace
-
 void RegisterSensitivity(CLI::App* cmd, SensitivityArgs* args) {
   RegisterInputOptions(cmd, &args->inputs);
   RegisterShipOptions(cmd, args);
@@ -60,14 +51,14 @@ int RunSensitivity(const SensitivityArgs& args) {
   if (args.top < 0) throw InputError("--top must not be negative");
 
   SensitivityOptions options;
-  options.coefficients = NameList(args.coefficients);
+  options.coefficients = NamesOrAll(args.coefficients);
   for (const std::string& name : options.coefficients) {
     if (set.Find(name) == nullptr) {
       throw InputError("--coefficients: '" + name + "' is not in set '" + set.name + "' of ship '" + ship.id + "' (" +
                        loaded.file + ")");
     }
   }
-  options.metrics = NameList(args.metrics);
+  options.metrics = NamesOrAll(args.metrics);
   options.relative_step = args.relative_step;
   options.simulation.integrator.tolerance = args.tolerance;
   options.simulation.inputs = ParseInputOptions(args.inputs);

@@ -18,15 +18,6 @@
 
 namespace shipfit::tools {
 
-namespace {
-
-// "A, B ,C" -> {"A", "B", "C"}; "all" or "" -> {} (everything).
-std::vector<std::string> NameList(const std::string& text) {
-  return Trim(text) == "all" ? std::vector<std::string>() : SplitNames(text);
-}
-
-}  // namespace
-
 void RegisterUncertainty(CLI::App* cmd, UncertaintyArgs* args) {
   RegisterInputOptions(cmd, &args->inputs);
   RegisterShipOptions(cmd, args);
@@ -62,14 +53,14 @@ int RunUncertainty(const UncertaintyArgs& args) {
   if (from_sigma && (!ParseDouble(args.sigma, &relative_sigma) || !(relative_sigma > 0 && relative_sigma <= 1))) {
     throw InputError("--sigma: '" + args.sigma + "' is not a relative sigma in (0, 1]");
   }
-  if (from_fit && !NameList(args.coefficients).empty()) {
+  if (from_fit && !NamesOrAll(args.coefficients).empty()) {
     throw InputError("--coefficients applies to --sigma only: with --from-fit the fitted coefficients vary");
   }
   UncertaintyOptions options;
   options.samples = args.samples;
   options.seed = args.seed;
   options.threads = args.threads;
-  options.metrics = NameList(args.metrics);
+  options.metrics = NamesOrAll(args.metrics);
   options.simulation.integrator.tolerance = args.tolerance;
   options.simulation.inputs = ParseInputOptions(args.inputs);
   std::string why;
@@ -86,7 +77,7 @@ int RunUncertainty(const UncertaintyArgs& args) {
   if (from_fit) {
     distribution = DistributionFromFit(model, ship, set, Json::Parse(ReadFile(args.from_fit), args.from_fit), args.from_fit);
   } else {
-    const std::vector<std::string> names = NameList(args.coefficients);
+    const std::vector<std::string> names = NamesOrAll(args.coefficients);
     for (const std::string& name : names) {
       if (set.Find(name) == nullptr) {
         throw InputError("--coefficients: '" + name + "' is not in set '" + set.name + "' of ship '" + ship.id +
