@@ -44,6 +44,7 @@
 #include "shipfit/version.h"
 #include "shipfit/workflows/analysis.h"
 #include "shipfit/workflows/fit.h"
+#include "shipfit/workflows/prediction.h"
 #include "shipfit/workflows/simulation.h"
 #include "shipfit/workflows/trial_analysis.h"
 #include "shipfit/workflows/validation.h"
@@ -436,21 +437,16 @@ py::object PredictShip(const Database& db, const std::string& ship_id, const std
   if (!options.IsValid(&why)) throw InputError(why);
   std::vector<PredictionTrial> trials;
   for (const auto& [file, data] : trial_data) trials.push_back({file, data});
-  PredictionSummary summary;
-  Json json;
+  PredictionWorkflowOptions workflow;
+  workflow.prediction = options;
+  workflow.source = loaded.file;
+  workflow.command = command;
+  PredictionWorkflowResult result;
   {
     py::gil_scoped_release release;
-    try {
-      Predict(*loaded.model, trials, options, &summary);
-    } catch (const InputError& e) {
-      throw InputError(loaded.file + ": " + e.what());
-    }
-    json = summary.ToJson();
+    RunPredictionWorkflow(*loaded.ship, *loaded.set, *loaded.model, trials, workflow, &result);
   }
-  // PRED.json's keys besides the summary, as tools/commands/predict.cc sets them.
-  json.Set("ship", loaded.ship->id).Set("set", loaded.set->name).Set("closed_loop", closed_loop);
-  json.Set("initial_window_s", initial_window).Set("command", command);
-  json.Set("shipfit", std::string(SHIPFIT_VERSION_STRING));
+  const Json& json = result.report;
   return ToPython(json);
 }
 

@@ -10,7 +10,7 @@
 #include "shipfit/core/json.h"
 #include "shipfit/core/text.h"
 #include "shipfit/prediction/predict.h"
-#include "shipfit/version.h"
+#include "shipfit/workflows/prediction.h"
 
 namespace shipfit::tools {
 
@@ -71,26 +71,17 @@ int RunPredict(const PredictArgs& args) {
   const LoadedShip loaded = LoadShip(args.ship, args.set, args.drift_correction);
   std::vector<PredictionTrial> trials;
   for (const std::string& t : args.trials) trials.push_back({t, ReadTrajectoryCsv(t)});
-  PredictionSummary summary;
-  try {
-    Predict(*loaded.model, trials, options, &summary);
-  } catch (const InputError& e) {
-    throw InputError(loaded.file + ": " + e.what());
-  }
-
-  Json report = summary.ToJson();
-  report.Set("ship", loaded.ship->id).Set("set", loaded.set->name).Set("closed_loop", args.closed_loop);
-  report.Set("initial_window_s", args.initial_window).Set("command", CommandLine());
-  report.Set("shipfit", std::string(SHIPFIT_VERSION_STRING));
+  PredictionWorkflowOptions workflow;
+  workflow.prediction = options;
+  workflow.source = loaded.file;
+  workflow.command = CommandLine();
+  PredictionWorkflowResult result;
+  RunPredictionWorkflow(*loaded.ship, *loaded.set, *loaded.model, trials, workflow, &result);
+  const PredictionSummary& summary = result.summary;
+  const Json& report = result.report;
   // All outputs prepared; each written atomically.
   std::vector<std::string> csv_texts;
-  for (std::size_t k = 0; k < csv_paths.size(); ++k) {
-    Trajectory run = summary.trials[k].predicted;
-    run.comments.insert(run.comments.begin(), {"shipfit " + std::string(SHIPFIT_VERSION_STRING) + " predict",
-                                               "ship: " + loaded.ship->id, "set: " + loaded.set->name,
-                                               "L_m: " + FormatDouble(loaded.model->length())});
-    csv_texts.push_back(TrajectoryToCsv(run));
-  }
+  for (std::size_t k = 0; k < csv_paths.size(); ++k) csv_texts.push_back(TrajectoryToCsv(result.runs[k]));
   WriteFileAtomically(args.report, report.Dump());
   for (std::size_t k = 0; k < csv_paths.size(); ++k) WriteFileAtomically(csv_paths[k], csv_texts[k]);
 
