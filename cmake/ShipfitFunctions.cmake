@@ -11,6 +11,12 @@ function(shipfit_add_library module)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(SHIPFIT_SANITIZE)
+    # A sanitized static library needs the sanitizer runtime wherever it is linked, also in a
+    # project that finds the installed package (tests/install): carried by the exported target.
+    string(REPLACE ";" "," shipfit_link_sanitizers "${SHIPFIT_SANITIZE}")
+    target_link_options(${target} INTERFACE -fsanitize=${shipfit_link_sanitizers})
+  endif()
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${module})
   install(TARGETS ${target} EXPORT shipfitTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -21,6 +21,8 @@ if(SHIPFIT_SANITIZE)
   # aligned malloc: memory one side allocates and the other frees (BDCSVD under Ceres's covariance)
   # is then reported as a bad free. Match the system Ceres.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  # Code that must know (a test's wall-clock bound means nothing at the sanitizers' 2-10x slowdown).
+  add_compile_definitions(SHIPFIT_SANITIZED=1)
 endif()
 
 if(SHIPFIT_FUZZ)

@@ -14,6 +14,12 @@ if(SHIPFIT_XVFB_RUN)
   set(gui_test_runner ${SHIPFIT_XVFB_RUN} -a -s "-screen 0 1280x800x24")
 endif()
 add_test(NAME gui_test COMMAND ${gui_test_runner} $<TARGET_FILE:gui_test>)
-set_tests_properties(gui_test PROPERTIES
-  ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;SHIPFIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-  TIMEOUT 1200)
+set(gui_test_environment "LIBGL_ALWAYS_SOFTWARE=1;SHIPFIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+if(SHIPFIT_SANITIZE)
+  # Mesa's software driver, loaded and unloaded by GLFW, leaves 112 bytes (two callocs) that
+  # LeakSanitizer reports at exit without a symbol (the module is gone): leak detection is off for
+  # this test alone; AddressSanitizer and UBSan errors still fail it (docs/reliability.md).
+  list(APPEND gui_test_environment
+       "ASAN_OPTIONS=halt_on_error=1:detect_leaks=0:detect_stack_use_after_return=1:strict_string_checks=1")
+endif()
+set_tests_properties(gui_test PROPERTIES ENVIRONMENT "${gui_test_environment}" TIMEOUT 1200)

@@ -126,7 +126,9 @@ int ReportInBrowser::runs_ = 0;
 
 TEST_F(ReportInBrowser, ExampleStudyWritesASelfContainedReport) {
   ASSERT_EQ(report_code_, 0) << ReadFile(*dir_ + "/report.err");
+#ifndef SHIPFIT_SANITIZED  // the sanitizers slow everything 2-10x: no wall-clock bound there
   EXPECT_LT(report_seconds_, 15.0);
+#endif
   const std::string html = ReadFile(*html_path_);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   // Nothing from the network or other files: no src/href to a URL, no @import, no url() but data:.
