@@ -52,6 +52,7 @@ __all__ = [
     "sensitivity",
     "simulate",
     "uncertainty",
+    "validate",
     "verify",
 ]
 
@@ -544,6 +545,41 @@ def predict(
     return _shipfit.predict(
         db, ship_id, set or "", _trials(trials), rpm, wind, current, closed_loop, float(initial_window),
         integrator, float(tolerance), float(reference_speed), _command("predict", closed_loop=closed_loop),
+    )
+
+
+def validate(
+    ship_or_path: Any,
+    trial: Any,
+    manoeuvre: str,
+    uncertainty: Union[None, str, os.PathLike, Mapping[str, Any]] = None,
+    data_uncertainty_percent: float = 0.0,
+    metrics: Union[None, str, Iterable[str]] = None,
+    tolerance: float = 1e-8,
+    set: Optional[str] = None,  # noqa: A002
+    rpm: Union[None, float, str] = None,
+    wind: Optional[Tuple[float, float]] = None,
+    current: Optional[Tuple[float, float]] = None,
+    drift_correction: bool = False,
+) -> Dict[str, Any]:
+    """Predicted against measured characteristics of a trial, as ``shipfit validate``: the
+    VALIDATE.json dict (``--summary``; rows of S, D, error %, E = D - S, and U_SN, U_D, U_V and
+    "validated" where the uncertainty is known; docs/verification.md).
+
+    trial: a path or a :class:`Trial`; uncertainty: a UQ.json path or the dict
+    :func:`uncertainty` returns (U_SN = 2 std); data_uncertainty_percent: U_D in % of |D|. The
+    GIL is released.
+    """
+    db, ship_id = _resolve(ship_or_path)
+    ((name, trajectory),) = _trials([trial])
+    uncertainty_file, uncertainty_std = "", None
+    if isinstance(uncertainty, (str, os.PathLike)):
+        uncertainty_file = os.fspath(uncertainty)
+    elif uncertainty is not None:
+        uncertainty_std = {k: float(v["std"]) for k, v in uncertainty["metrics"].items() if v.get("std") is not None}
+    return _shipfit.validate(
+        db, ship_id, set or "", trajectory, name, manoeuvre, uncertainty_file, uncertainty_std,
+        float(data_uncertainty_percent), _names(metrics), float(tolerance), rpm, wind, current, bool(drift_correction),
     )
 
 

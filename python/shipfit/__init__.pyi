@@ -229,6 +229,20 @@ def fit(
     digits: int = 0,
     progress: Optional[Callable[[int, float], Any]] = None,
 ) -> FitResult: ...
+def validate(
+    ship_or_path: Any,
+    trial: Any,
+    manoeuvre: str,
+    uncertainty: Union[None, str, os.PathLike, Mapping[str, Any]] = ...,
+    data_uncertainty_percent: float = ...,
+    metrics: _Names = ...,
+    tolerance: float = ...,
+    set: Optional[str] = ...,
+    rpm: Union[None, float, str] = ...,
+    wind: Optional[Tuple[float, float]] = ...,
+    current: Optional[Tuple[float, float]] = ...,
+    drift_correction: bool = ...,
+) -> Dict[str, Any]: ...
 def predict(
     ship_or_path: _ShipRef,
     trials: _Trials,

@@ -450,6 +450,41 @@ py::object PredictShip(const Database& db, const std::string& ship_id, const std
   return ToPython(json);
 }
 
+// ---- validate: the library's ITTC comparison (shipfit/workflows/validation.h) -------------------
+py::object ValidateShip(const Database& db, const std::string& ship_id, const std::string& set_name,
+                        const Trajectory& trial, const std::string& trial_name, const std::string& manoeuvre,
+                        const std::string& uncertainty_file, const py::object& uncertainty_std,
+                        double data_uncertainty_percent, const std::vector<std::string>& metrics, double tolerance,
+                        const py::object& rpm, const py::object& wind, const py::object& current,
+                        bool drift_correction) {
+  if (!(data_uncertainty_percent >= 0) || !std::isfinite(data_uncertainty_percent)) {
+    throw InputError("--data-uncertainty-percent must be a non-negative number");
+  }
+  const Loaded loaded = Load(db, ship_id, set_name, drift_correction);
+  const ManoeuvreSpec spec = ManoeuvreSpec::Parse(manoeuvre);
+  CheckRudderOrders(spec, *loaded.model, "(" + loaded.file + ", ship '" + loaded.ship->id + "')");
+  TrialValidationOptions options;
+  options.simulation.inputs = Inputs(rpm, wind, current);
+  options.simulation.integrator.type = IntegratorType::kDormandPrince;
+  options.simulation.integrator.tolerance = tolerance;
+  options.metrics = metrics;
+  if (!uncertainty_file.empty()) {
+    options.uncertainty_std = ReadUncertaintyStd(uncertainty_file, loaded.ship->id, loaded.set->name, spec.text);
+  } else if (!uncertainty_std.is_none()) {
+    options.uncertainty_std = uncertainty_std.cast<std::map<std::string, double>>();
+  }
+  options.data_uncertainty_percent = data_uncertainty_percent;
+  options.trial = trial_name;
+  options.uncertainty_file = uncertainty_file;
+  options.source = loaded.file;
+  ValidationSummary summary;
+  {
+    py::gil_scoped_release release;
+    RunValidation(*loaded.ship, *loaded.set, *loaded.model, trial, spec, options, &summary);
+  }
+  return ToPython(summary.document);
+}
+
 // ---- sensitivity and uncertainty: the library's analyses and their documents ---------------------
 void CheckCoefficientNames(const Loaded& loaded, const std::vector<std::string>& names) {
   for (const std::string& name : names) {
@@ -819,6 +854,10 @@ PYBIND11_MODULE(_shipfit, m) {
       },
       py::arg("database"), py::arg("manoeuvre"), py::arg("duration"), py::arg("n"), py::arg("store"),
       py::arg("characteristics"));
+  m.def("validate", &ValidateShip, py::arg("database"), py::arg("ship"), py::arg("set"), py::arg("trial"),
+        py::arg("trial_name"), py::arg("manoeuvre"), py::arg("uncertainty_file"), py::arg("uncertainty_std"),
+        py::arg("data_uncertainty_percent"), py::arg("metrics"), py::arg("tolerance"), py::arg("rpm"), py::arg("wind"),
+        py::arg("current"), py::arg("drift_correction"));
   m.def("simulate", &SimulateShip, py::arg("database"), py::arg("ship"), py::arg("set"), py::arg("manoeuvre"),
         py::arg("speed"), py::arg("rpm"), py::arg("wind"), py::arg("current"), py::arg("integrator"),
         py::arg("tolerance"), py::arg("step"), py::arg("sample"), py::arg("duration"), py::arg("drift_correction"),

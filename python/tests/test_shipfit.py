@@ -452,3 +452,28 @@ def test_turn_analysed_as_zigzag_raises_the_cli_message():
     trial = shipfit.Trial.read(str(SOURCE_DIR / "trials" / "mariner" / "turn35.csv"))
     with pytest.raises(shipfit.InputError, match="the rudder never reverses"):
         trial.characteristics(manoeuvre="zigzag:10/10")
+
+
+# ---- validate ------------------------------------------------------------------------------------
+def test_validate_equals_cli_validate_json(tool, tmp_path):
+    trial = str(SOURCE_DIR / "trials" / "mariner" / "turn35.csv")
+    uq_path = tmp_path / "uq.json"
+    _cli_json(tool, ["uncertainty", "--ship", MARINER, "--manoeuvre", "turn:35", "--sigma", "0.05", "--samples", "60",
+                     "--summary", str(uq_path)], uq_path)
+    summary = tmp_path / "validate.json"
+    cli = _cli_json(tool, ["validate", "--ship", MARINER, "--trial", trial, "--manoeuvre", "turn:35", "--uncertainty",
+                           str(uq_path), "--data-uncertainty-percent", "2", "--summary", str(summary)], summary)
+    ours = shipfit.validate(MARINER, trial, "turn:35", uncertainty=str(uq_path), data_uncertainty_percent=2.0)
+    _same_document(ours, cli)
+    assert [r["metric"] for r in ours["rows"]][0] == "advance_m"
+    assert all(r["U_V"] is not None for r in ours["rows"])
+    # The uncertainty as the dict shipfit.uncertainty returns gives the same U_V.
+    from_dict = shipfit.validate(MARINER, trial, "turn:35", uncertainty=json.loads(uq_path.read_text()),
+                                 data_uncertainty_percent=2.0)
+    assert [r["U_V"] for r in from_dict["rows"]] == [r["U_V"] for r in ours["rows"]]
+
+
+def test_validate_a_turn_as_a_zigzag_raises_the_cli_message():
+    trial = str(SOURCE_DIR / "trials" / "mariner" / "turn35.csv")
+    with pytest.raises(shipfit.InputError, match="the rudder never reverses"):
+        shipfit.validate(MARINER, trial, "zigzag:10/10")
