@@ -9,16 +9,15 @@
 #include <gtest/gtest.h>
 
 #include "shipfit/coefficients/database.h"
+#include "test_utilities/shipped_ship.h"
 #include "test_utilities/test_paths.h"
 
 namespace shipfit {
 namespace {
 
-struct Mariner {
-  Database db = ReadDatabase(testing::SourcePath("coefficients/mariner.xml"));
-  const Ship& ship = db.FindShip("");
-  const CoefficientSet& set = ship.FindSet("");
-  std::shared_ptr<const Model> model = BuildModel(ship, set, ModelOptions());
+// The shipped Mariner (test_utilities/shipped_ship.h).
+struct Mariner : testing::ShippedShip {
+  Mariner() : testing::ShippedShip("coefficients/mariner.xml") {}
 };
 
 std::vector<std::string> Keys(const Json& j) {

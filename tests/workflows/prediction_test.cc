@@ -7,16 +7,16 @@
 
 #include "shipfit/core/error.h"
 #include "shipfit/workflows/simulation.h"
-#include "test_utilities/test_paths.h"
+#include "test_utilities/shipped_ship.h"
 
 namespace shipfit {
 namespace {
 
 TEST(RunPredictionWorkflow, ASimulatedRunIsPredictedWithTheDocumentKeysAndComments) {
-  const Database db = ReadDatabase(testing::SourcePath("coefficients/mariner.xml"));
-  const Ship& ship = db.FindShip("");
-  const CoefficientSet& set = ship.FindSet("");
-  const std::shared_ptr<const Model> model = BuildModel(ship, set, ModelOptions());
+  const testing::ShippedShip mariner("coefficients/mariner.xml");
+  const Ship& ship = mariner.ship;
+  const CoefficientSet& set = mariner.set;
+  const std::shared_ptr<const Model> model = mariner.model;
   ManoeuvreRunOptions run_options;
   run_options.simulation.duration = 300.0;
   ManoeuvreRunResult run;
@@ -46,10 +46,10 @@ TEST(RunPredictionWorkflow, ASimulatedRunIsPredictedWithTheDocumentKeysAndCommen
 }
 
 TEST(RunPredictionWorkflow, ErrorsNameTheDatabaseFile) {
-  const Database db = ReadDatabase(testing::SourcePath("coefficients/mariner.xml"));
-  const Ship& ship = db.FindShip("");
-  const CoefficientSet& set = ship.FindSet("");
-  const std::shared_ptr<const Model> model = BuildModel(ship, set, ModelOptions());
+  const testing::ShippedShip mariner("coefficients/mariner.xml");
+  const Ship& ship = mariner.ship;
+  const CoefficientSet& set = mariner.set;
+  const std::shared_ptr<const Model> model = mariner.model;
   Trajectory empty;
   empty.t = {0.0, 1.0};
   PredictionWorkflowOptions options;

@@ -9,6 +9,7 @@
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/error.h"
 #include "shipfit/models/model.h"
+#include "test_utilities/shipped_ship.h"
 #include "test_utilities/test_paths.h"
 
 namespace shipfit {
@@ -98,10 +99,10 @@ TEST(ValidationMetrics, DefaultsPerManoeuvreAndRequestedNamesChecked) {
 
 TEST(RunValidation, TheTruthAgainstItsOwnNoisyTurnAgreesToAFewPerCent) {
   // The shipped trials are simulations of this "truth" set with measurement noise.
-  const Database db = ReadDatabase(testing::SourcePath("trials/mariner/truth.xml"));
-  const Ship& ship = db.FindShip("");
-  const CoefficientSet& set = ship.FindSet("");
-  const std::shared_ptr<const Model> model = BuildModel(ship, set, ModelOptions());
+  const testing::ShippedShip truth("trials/mariner/truth.xml");
+  const Ship& ship = truth.ship;
+  const CoefficientSet& set = truth.set;
+  const std::shared_ptr<const Model> model = truth.model;
   const Trajectory trial = ReadTrajectoryCsv(testing::SourcePath("trials/mariner/turn35.csv"));
   TrialValidationOptions options;
   options.simulation.integrator.type = IntegratorType::kDormandPrince;
