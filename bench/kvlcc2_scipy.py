@@ -3,13 +3,13 @@
 
 Purpose
 -------
-A second, independent implementation of the MMG model exactly as /work/shared/docs/mmg.md (the
-shipfit contract) states it, used to
+A second, independent implementation of the MMG standard method of Yasukawa & Yoshimura (2015), in
+the frames and signs of docs/model.md and as docs/mmg.md describes shipfit's, used to
 
   * time scipy's RK45 (Dormand-Prince 5(4), ``solve_ivp(method="RK45")``) on a 120 s, 35 deg
     starboard turn, as a baseline for shipfit's C++ integrators;
   * compute turning-circle characteristics on both sides and set them beside the SIMMAN 2008
-    free-running results quoted in mmg.md;
+    free-running results quoted in docs/mmg.md;
   * dump a 1 s-sampled trajectory in shipfit's run-file columns so that the C++ MMG model can be
     cross-checked against this one sample by sample.
 
@@ -17,8 +17,8 @@ Requirements: Python 3 with numpy and scipy. On Debian: ``apt-get install python
 python3-numpy`` and run with ``/usr/bin/python3 bench/kvlcc2_scipy.py`` (the pyenv python3 on PATH
 in the development container has no scipy).
 
-Model (mmg.md; parameters from /work/shared/data/kvlcc2_mmg_yasukawa2015.csv, i.e. Yasukawa &
-Yoshimura 2015, J. Mar. Sci. Technol. 20:37-52)
+Model (docs/mmg.md; parameters from the tables of Yasukawa & Yoshimura 2015, J. Mar. Sci.
+Technol. 20:37-52, as in coefficients/kvlcc2.xml)
 --------------------------------------------------------------------------------------------
 Body frame x forward, y starboard, origin at midship; earth frame x north, y east; psi from north
 towards east. delta > 0 is rudder to starboard and turns the ship to starboard.
@@ -77,7 +77,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 # --------------------------------------------------------------------------------------------
-# Parameters: KVLCC2 7 m model (values from /work/shared/data/kvlcc2_mmg_yasukawa2015.csv).
+# Parameters: KVLCC2 7 m model (values from Yasukawa & Yoshimura 2015, as coefficients/kvlcc2.xml).
 # --------------------------------------------------------------------------------------------
 RHO = 1025.0          # water density [kg/m^3]
 L = 7.00              # length between perpendiculars [m]
@@ -131,7 +131,7 @@ I_ZG = MASS * K_ZZ ** 2
 X_R_DIM = X_R_DASH * L
 X_H_DIM = X_H_DASH * L
 
-# Mass matrix of the midship-origin equations of motion (mmg.md):
+# Mass matrix of the midship-origin equations of motion (docs/mmg.md):
 #   [m+m_x   0         0                    ] [du/dt ]
 #   [0       m+m_y     x_G m                ] [dv/dt ]
 #   [0       x_G m     I_zG + x_G^2 m + J_z ] [dr/dt ]
@@ -145,7 +145,7 @@ DET_SWAY_YAW = M22 * M33 - M23 * M23
 ATOL = 1e-6 * np.array([U0, U0, U0 / L, L, L, 1.0, 0.1])
 RTOL = 1e-6
 
-# SIMMAN 2008 (MARIN) free-running 35 deg turns, as quoted in mmg.md: advance, transfer,
+# SIMMAN 2008 (MARIN) free-running 35 deg turns, as quoted in docs/mmg.md: advance, transfer,
 # tactical diameter in L (the transfer values are approximate).
 SIMMAN = {"starboard": (3.02, 1.20, 3.07), "port": (3.09, 1.35, 3.33)}
 
@@ -287,7 +287,7 @@ def turning_characteristics(n, side, t_max=600.0):
 
 
 def print_characteristics(n):
-    print("35 deg turning circle (RK45, events located on the dense output), SIMMAN 2008 from mmg.md")
+    print("35 deg turning circle (RK45, events located on the dense output), SIMMAN 2008 from docs/mmg.md")
     print("%-9s %-14s %10s %8s %10s" % ("side", "quantity", "this [m]", "[L]", "SIMMAN [L]"))
     for name, side in (("starboard", +1), ("port", -1)):
         c = turning_characteristics(n, side)

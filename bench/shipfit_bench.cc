@@ -7,6 +7,10 @@
 //   BM_Kvlcc2Turn35:  120 s 35 deg turn of the KVLCC2 7 m MMG model, self-propelled (n = 11.85
 //                     rps), Dormand-Prince rtol 1e-6, no file output; compared with the same
 //                     equations under scipy solve_ivp RK45 rtol 1e-6 (bench/kvlcc2_scipy.py).
+//   BM_EssoTurn35, BM_EssoCrashStop: the harbour family's Esso Osaka 3 m model (docs/harbour.md), 120 s:
+//                     a 35 deg turn at n = 8 rps and a crash stop (n = 8 -> -8 rps at once, rudder
+//                     amidships) from U0, Dormand-Prince rtol 1e-6, no file output; compared with the
+//                     same equations under scipy solve_ivp RK45 rtol 1e-6 (bench/esso_osaka_scipy.py time).
 //   BM_FitSeaTrials:  the README's sea-trial fit, five runs of trials/kvlcc2-sea (10 Hz, wind).
 //   BM_Uncertainty10kTurns: Monte Carlo of 10 000 Mariner turning circles (turn:35 until complete,
 //                     Dormand-Prince rtol 1e-6, sigma 5 % on every coefficient, 2 threads), with
@@ -75,6 +79,30 @@ void BM_MarinerTurn35Run(benchmark::State& state) {
 }
 BENCHMARK(BM_MarinerTurn35Run)->Unit(benchmark::kMicrosecond);
 #endif
+
+void EssoRun(benchmark::State& state, const char* manoeuvre) {
+  const Database db = ReadDatabase(std::string(SHIPFIT_SOURCE_DIR) + "/coefficients/esso-osaka.xml");
+  const Ship& ship = db.FindShip("esso-osaka-3m");
+  const std::shared_ptr<const Model> model = BuildModel(ship, ship.FindSet(""), ModelOptions());
+  const ManoeuvreSpec spec = ManoeuvreSpec::Parse(manoeuvre);
+  SimulationConfig config;
+  config.integrator.type = IntegratorType::kDormandPrince;
+  config.integrator.tolerance = 1e-6;
+  config.duration = 120.0;
+  config.store = false;
+  config.inputs.n = InputChannel::Constant(8.0);
+  long steps = 0;
+  for (auto _ : state) {
+    const SimulationStatus status = Simulate(*model, spec, config, nullptr);
+    benchmark::DoNotOptimize(status.time);
+    steps = status.statistics.steps;
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+}
+void BM_EssoTurn35(benchmark::State& state) { EssoRun(state, "turn:35"); }
+void BM_EssoCrashStop(benchmark::State& state) { EssoRun(state, "stop:-8/0"); }
+BENCHMARK(BM_EssoTurn35)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EssoCrashStop)->Unit(benchmark::kMicrosecond);
 
 void BM_Kvlcc2Turn35(benchmark::State& state) {
   const Database db = ReadDatabase(std::string(SHIPFIT_SOURCE_DIR) + "/coefficients/kvlcc2.xml");

@@ -6,7 +6,7 @@
      the published set of the same model (Yasukawa & Yoshimura 2015) for comparison. -->
 <shipfit_database version="1">
   <ship id="kvlcc2-7m-bare" name="KVLCC2 7 m free-running model (scale 1:45.7), particulars only">
-    <source>L, B, d, volume, C_B, x_G, D_P, H_R, A_R: Yasukawa &amp; Yoshimura 2015 via shared/data/kvlcc2_mmg_yasukawa2015.csv (as coefficients/kvlcc2.xml); propeller P/D = 0.721 (at 0.7 R), A_E/A_0 = 0.431, 4 blades: the KVLCC2 propeller of the SIMMAN benchmark (as Yasukawa &amp; Yoshimura's open-water curve, tests/estimation/mmg_estimates_test.cc); U0 = 1.179 m/s (Fn 0.142), rudder rate 15.68 deg/s without servo lag, 35 deg limit: SIMMAN 2008 free-running tests (MARIN); k_zz = 0.25 L as in the MMG implementations</source>
+    <source>L, B, d, volume, C_B, x_G, D_P, H_R, A_R: Yasukawa &amp; Yoshimura 2015 (as coefficients/kvlcc2.xml); propeller P/D = 0.721 (at 0.7 R), A_E/A_0 = 0.431, 4 blades: the KVLCC2 propeller of the SIMMAN benchmark (as Yasukawa &amp; Yoshimura's open-water curve, tests/estimation/mmg_estimates_test.cc); U0 = 1.179 m/s (Fn 0.142), rudder rate 15.68 deg/s without servo lag, 35 deg limit: SIMMAN 2008 free-running tests (MARIN); k_zz = 0.25 L as in the MMG implementations</source>
     <particulars>
       <particular name="L" value="7.00" unit="m"/>
       <particular name="B" value="1.27" unit="m"/>

@@ -1,11 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- KVLCC2 (SIMMAN benchmark tanker), MMG standard-method parameters of Yasukawa & Yoshimura (2015).
-     Built from shared/data/kvlcc2_mmg_yasukawa2015.csv; docs/mmg.md compares shipfit with the SIMMAN
-     free-running tests. The revolutions are an input: run with --rpm self-propelled (about 11.85 rps
-     for the 7 m model at U0 = 1.179 m/s) or --rpm N. -->
+     Built from the parameter tables of Yasukawa & Yoshimura (2015); docs/mmg.md compares shipfit with
+     the SIMMAN free-running tests. The revolutions are an input: run with the rpm option set to
+     self-propelled (about 11.85 rps for the 7 m model at U0 = 1.179 m/s) or to a number N of rps. -->
 <shipfit_database version="1">
   <ship id="kvlcc2-7m" name="KVLCC2 7 m free-running model (scale 1:45.7)">
-    <source>L, B, d, volume, x_G, D_P, H_R, A_R: Yasukawa &amp; Yoshimura 2015 via shared/data/kvlcc2_mmg_yasukawa2015.csv; U0 = 1.179 m/s (Fn 0.142), rudder rate 15.68 deg/s without servo lag, 35 deg limit: SIMMAN 2008 free-running tests (MARIN); k_zz = 0.25 L as in the MMG implementations</source>
+    <source>L, B, d, volume, x_G, D_P, H_R, A_R: Yasukawa &amp; Yoshimura 2015; U0 = 1.179 m/s (Fn 0.142), rudder rate 15.68 deg/s without servo lag, 35 deg limit: SIMMAN 2008 free-running tests (MARIN); k_zz = 0.25 L as in the MMG implementations</source>
     <particulars>
       <particular name="L" value="7.00" unit="m"/>
       <particular name="B" value="1.27" unit="m"/>
@@ -24,7 +24,7 @@
       <particular name="rudder_time_constant" value="0" unit="s"/>
     </particulars>
     <coefficient_set name="yasukawa2015" model="mmg">
-      <citation>Yasukawa &amp; Yoshimura 2015, J. Mar. Sci. Technol. 20:37-52, doi 10.1007/s00773-014-0293-y (via shared/data/kvlcc2_mmg_yasukawa2015.csv)</citation>
+      <citation>Yasukawa &amp; Yoshimura 2015, J. Mar. Sci. Technol. 20:37-52, doi 10.1007/s00773-014-0293-y</citation>
       <coefficient name="R0" value="0.022" provenance="published" source="Yasukawa &amp; Yoshimura 2015"/>
       <coefficient name="Xvv" value="-0.040" provenance="published" source="Yasukawa &amp; Yoshimura 2015"/>
       <coefficient name="Xvr" value="0.002" provenance="published" source="Yasukawa &amp; Yoshimura 2015"/>
@@ -67,7 +67,7 @@
     </coefficient_set>
   </ship>
   <ship id="kvlcc2-320m" name="KVLCC2 full scale">
-    <source>L = 320 m, B = 58 m, d = 20.8 m, volume 312600 m^3, x_G = 11.2 m, D_P = 9.86 m, A_R = 112.5 m^2, D_P/H_R = 0.626: shared/data/kvlcc2_mmg_yasukawa2015.csv; U0 = 15.5 kn, rudder rate 2.32 deg/s: SIMMAN 2020 case 1.2; the non-dimensional set of the 7 m model</source>
+    <source>L = 320 m, B = 58 m, d = 20.8 m, volume 312600 m^3, x_G = 11.2 m, D_P = 9.86 m, A_R = 112.5 m^2, D_P/H_R = 0.626: Yasukawa &amp; Yoshimura 2015; U0 = 15.5 kn, rudder rate 2.32 deg/s: SIMMAN 2020 case 1.2; the non-dimensional set of the 7 m model</source>
     <particulars>
       <particular name="L" value="320.0" unit="m"/>
       <particular name="B" value="58.0" unit="m"/>
@@ -86,7 +86,7 @@
       <particular name="rudder_time_constant" value="0" unit="s"/>
     </particulars>
     <coefficient_set name="yasukawa2015" model="mmg">
-      <citation>Yasukawa &amp; Yoshimura 2015, J. Mar. Sci. Technol. 20:37-52, doi 10.1007/s00773-014-0293-y (via shared/data/kvlcc2_mmg_yasukawa2015.csv)</citation>
+      <citation>Yasukawa &amp; Yoshimura 2015, J. Mar. Sci. Technol. 20:37-52, doi 10.1007/s00773-014-0293-y</citation>
       <coefficient name="R0" value="0.022" provenance="published" source="Yasukawa &amp; Yoshimura 2015"/>
       <coefficient name="Xvv" value="-0.040" provenance="published" source="Yasukawa &amp; Yoshimura 2015"/>
       <coefficient name="Xvr" value="0.002" provenance="published" source="Yasukawa &amp; Yoshimura 2015"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Mariner class cargo ship. Built from shared/data/mariner_chislett1965.csv (see docs/database.md). -->
+<!-- Mariner class cargo ship. Built from the derivatives of Chislett & Strom-Tejsen (1965), as tabulated in the MSS mariner.m (see docs/database.md). -->
 <shipfit_database version="1">
   <ship id="mariner" name="Mariner class cargo ship (Chislett and Strom-Tejsen 1965)">
     <source>Chislett, M.S. and Strom-Tejsen, J. (1965), Planar motion mechanism tests and full-scale steering and manoeuvring predictions for a Mariner class vessel, Hydro- and Aerodynamics Laboratory, Lyngby, Denmark; as tabulated in the MSS toolbox model mariner.m (T.I. Fossen)</source>

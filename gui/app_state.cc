@@ -88,6 +88,8 @@ std::string ManoeuvreInput::Spec() const {
       return "spiral:" + FormatDouble(spiral_max_deg) + "/" + FormatDouble(spiral_hold_s);
     case ManoeuvreType::kRudderTable:
       return "rudder:" + table_file;
+    case ManoeuvreType::kStop:
+      return "stop:" + FormatDouble(stop_rps) + "/" + FormatDouble(stop_ramp_s);
   }
   return "turn:35";
 }
@@ -111,6 +113,10 @@ ManoeuvreInput ManoeuvreInput::FromSpec(const ManoeuvreSpec& spec) {
       break;
     case ManoeuvreType::kRudderTable:
       in.table_file = spec.table_file;
+      break;
+    case ManoeuvreType::kStop:
+      in.stop_rps = spec.stop_revolutions;
+      in.stop_ramp_s = spec.stop_ramp_s;
       break;
   }
   return in;

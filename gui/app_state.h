@@ -64,6 +64,8 @@ struct ManoeuvreInput {
   double spiral_max_deg = 25.0;  // spiral: largest rudder angle
   double spiral_hold_s = 600.0;  // spiral: hold time of each step
   std::string table_file;        // rudder table CSV (t_s,delta_deg)
+  double stop_rps = -8.0;        // stopping: ordered revolutions [1/s]
+  double stop_ramp_s = 5.0;      // stopping: time to reach them [s]
 
   std::string Spec() const;  // "turn:35", "zigzag:-10/10", "spiral:25/600", "rudder:FILE"
   static ManoeuvreInput FromSpec(const ManoeuvreSpec& spec);

@@ -23,7 +23,8 @@ constexpr ManoeuvreChoice kManoeuvreChoices[] = {{ManoeuvreType::kTurn, "turning
                                                  {ManoeuvreType::kZigzag, "zigzag"},
                                                  {ManoeuvreType::kPullout, "pull-out"},
                                                  {ManoeuvreType::kSpiral, "direct spiral"},
-                                                 {ManoeuvreType::kRudderTable, "rudder table"}};
+                                                 {ManoeuvreType::kRudderTable, "rudder table"},
+                                                 {ManoeuvreType::kStop, "stopping (crash stop)"}};
 
 // A section title over a rule (ImGui 1.86 has no SeparatorText).
 void SectionHeader(const char* title) {
@@ -194,6 +195,21 @@ bool DrawManoeuvreParameters(ManoeuvreInput* in) {
       ImGui::SetNextItemWidth(170);
       if (ImGui::SliderFloat("hold [s]", &hold, 100.0f, 1200.0f, "%.0f")) {
         in->spiral_hold_s = std::round(hold);
+        changed = true;
+      }
+      break;
+    }
+    case ManoeuvreType::kStop: {
+      float rps = static_cast<float>(in->stop_rps);
+      float ramp = static_cast<float>(in->stop_ramp_s);
+      ImGui::SetNextItemWidth(170);
+      if (ImGui::SliderFloat("ordered n [rps]", &rps, -30.0f, 30.0f, "%.1f")) {
+        in->stop_rps = std::round(rps * 10.0f) / 10.0;
+        changed = true;
+      }
+      ImGui::SetNextItemWidth(170);
+      if (ImGui::SliderFloat("ramp [s]", &ramp, 0.0f, 60.0f, "%.0f")) {
+        in->stop_ramp_s = std::round(ramp);
         changed = true;
       }
       break;

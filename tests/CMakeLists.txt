@@ -28,3 +28,14 @@ if(SHIPFIT_PYTHON3)
   add_test(NAME function_lengths_self_test
            COMMAND ${SHIPFIT_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --self-test)
 endif()
+
+# Every XML file the project ships (found by git ls-files or find) is well-formed XML 1.0 and valid
+# against its schema in docs/ (database.xsd, study.xsd), and so is the XML `shipfit fill` writes
+# (issue 20). Needs xmllint (Debian libxml2-utils) and python3.
+if(TARGET shipfit)
+  add_test(NAME xml.shipped_files_well_formed_and_valid
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/xml/check_xml.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:shipfit>)
+else()
+  add_test(NAME xml.shipped_files_well_formed_and_valid
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/xml/check_xml.sh ${PROJECT_SOURCE_DIR})
+endif()

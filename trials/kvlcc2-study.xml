@@ -2,7 +2,8 @@
 <!-- An MMG study: the KVLCC2 7 m model of Yasukawa & Yoshimura (2015), self-propelled (the report
      runs propelled models at their self-propulsion revolutions), with the sensitivity of the
      turning circle to hull and rudder parameters and its Monte-Carlo uncertainty.
-     shipfit report --study trials/kvlcc2-study.xml --out kvlcc2-report.html -->
+     Run it with shipfit report, giving the option study the value trials/kvlcc2-study.xml and the
+     option out the value kvlcc2-report.html (docs/report.md). -->
 <study version="1" title="KVLCC2 (MMG standard method): turning and zigzag, sensitivity and uncertainty"
        ship="../coefficients/kvlcc2.xml#kvlcc2-7m" set="yasukawa2015">
   <description>Standard manoeuvres of the KVLCC2 7 m free-running model predicted with the MMG set of

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The Mariner study of the README: shipfit report --study trials/mariner-study.xml --out report.html
+<!-- The Mariner study of the README, run with shipfit report, giving the option study the value
+     trials/mariner-study.xml and the option out the value report.html (README.md, docs/report.md).
      Paths are relative to this file's folder (docs/report.md). The trials are SYNTHETIC: simulated by
      shipfit from a perturbed Mariner (mariner/truth.xml) with measurement noise (mariner/regenerate.sh). -->
 <study version="1" title="Mariner: published derivatives against synthetic trials, fitted, with sensitivity and uncertainty"

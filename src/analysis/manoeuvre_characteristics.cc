@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "shipfit/characteristics/pullout.h"
+#include "shipfit/characteristics/manoeuvre_frame.h"
+#include "shipfit/characteristics/stopping.h"
 #include "shipfit/characteristics/turning.h"
 #include "shipfit/characteristics/zigzag.h"
 #include "shipfit/core/angles.h"
@@ -57,6 +59,77 @@ double ReleaseTime(const Trajectory& run, const ManoeuvreSpec& spec) {
     if (turned && std::abs(d[i]) < DegToRad(0.5)) return run.t[i];
   }
   throw InputError("pull-out: the rudder never returns to midship in the record");
+}
+
+// The steady yaw rate at the end of each spiral step (the r-delta curve of the direct spiral) and its loop.
+Json SpiralCharacteristicsOf(const Trajectory& run, const ManoeuvreSpec& spec, double length, double approach_speed,
+                             std::string* text) {
+  // Steady yaw rate at the end of each rudder step (the r-delta curve of the direct spiral).
+  if (!run.Has(Channel::kR)) throw InputError("spiral: the record has no yaw rate channel");
+  Json steps = Json::Array();
+  *text += "  step  rudder_deg   r_degps   r'\n";
+  for (std::size_t k = 0; k < spec.spiral_steps_deg.size(); ++k) {
+    const double t_end = (static_cast<double>(k) + 1.0) * spec.spiral_hold_s - 1e-6;
+    if (t_end > run.t.back() + 1e-6) break;
+    const double r = InterpolateLinear(run.t, run[Channel::kR], t_end);
+    const double u = run.Has(Channel::kU) ? InterpolateLinear(run.t, run[Channel::kU], t_end) : approach_speed;
+    const double v = run.Has(Channel::kV) ? InterpolateLinear(run.t, run[Channel::kV], t_end) : 0.0;
+    const double r_prime = r * length / std::hypot(u, v);
+    steps.Push(Json::Object()
+                   .Set("rudder_deg", spec.spiral_steps_deg[k])
+                   .Set("r_degps", RadToDeg(r))
+                   .Set("r_prime", r_prime));
+    char buf[120];
+    std::snprintf(buf, sizeof(buf), "  %4zu  %10.2f  %8.4f  %8.4f\n", k + 1, spec.spiral_steps_deg[k], RadToDeg(r),
+                  r_prime);
+    *text += buf;
+  }
+  // Hysteresis (standards.md §5): the two legs (starboard to port, then back) at the same rudder
+  // angle. A course-unstable ship turns the other way on the return leg near midship: the loop's
+  // width is the range of rudder angles where the legs' yaw rates differ in sign, its height the
+  // largest difference of r' between the legs.
+  Json result = Json::Object().Set("hold_s", spec.spiral_hold_s).Set("steps", steps);
+  const std::size_t n = steps.size();
+  const std::size_t half = (spec.spiral_steps_deg.size() + 1) / 2;  // first leg: +MAX ... -MAX
+  if (n == spec.spiral_steps_deg.size()) {
+    double width_lo = 1e9, width_hi = -1e9, height = 0.0;
+    for (std::size_t i = 0; i < half; ++i) {
+      for (std::size_t j = half; j < n; ++j) {
+        if (steps[i]["rudder_deg"].AsNumber() != steps[j]["rudder_deg"].AsNumber()) continue;
+        const double a = steps[i]["r_prime"].AsNumber(), b = steps[j]["r_prime"].AsNumber();
+        height = std::max(height, std::abs(a - b));
+        if (a * b < 0) {
+          width_lo = std::min(width_lo, steps[i]["rudder_deg"].AsNumber());
+          width_hi = std::max(width_hi, steps[i]["rudder_deg"].AsNumber());
+        }
+      }
+    }
+    const double width = width_hi >= width_lo ? width_hi - width_lo : 0.0;
+    result.Set("loop_width_deg", width).Set("loop_height_r_prime", height);
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "  hysteresis loop: width %.2f deg, height %.4f in r' (%s)\n", width, height,
+                  width > 0 ? "course-unstable" : "no loop: course-stable");
+    *text += buf;
+  } else {
+    result.Set("note", "the record ends before the spiral is complete: no hysteresis loop");
+  }
+  return result;
+}
+
+// A stopping manoeuvre's characteristics and its text block.
+Json StoppingCharacteristicsOf(const Trajectory& run, double length, double approach_speed, std::string* text) {
+  StoppingInput in;
+  in.order_time = ResolveExecuteTime(run, std::nullopt, "stopping");
+  in.length = length;
+  in.approach_speed = approach_speed;
+  StoppingCharacteristics c;
+  ComputeStopping(run, in, &c);
+  const std::optional<double> L = length;
+  *text += Line("time to stop", c.time_to_stop, "s") + Line("head reach", c.head_reach, "m", 1.0, L) +
+           Line("track reach", c.track_reach, "m", 1.0, L) +
+           Line("lateral deviation", c.lateral_deviation, "m", 1.0, L) + Criteria(c.imo);
+  for (const auto& n : c.notes) *text += "  note: " + n + "\n";
+  return StoppingToJson(c);
 }
 
 }  // namespace
@@ -119,58 +192,10 @@ Json ComputeCharacteristics(const Trajectory& run, const ManoeuvreSpec& spec, do
       for (const auto& n : c.notes) *text += "  note: " + n + "\n";
       return PullOutToJson(c);
     }
-    case ManoeuvreType::kSpiral: {
-      // Steady yaw rate at the end of each rudder step (the r-delta curve of the direct spiral).
-      if (!run.Has(Channel::kR)) throw InputError("spiral: the record has no yaw rate channel");
-      Json steps = Json::Array();
-      *text += "  step  rudder_deg   r_degps   r'\n";
-      for (std::size_t k = 0; k < spec.spiral_steps_deg.size(); ++k) {
-        const double t_end = (static_cast<double>(k) + 1.0) * spec.spiral_hold_s - 1e-6;
-        if (t_end > run.t.back() + 1e-6) break;
-        const double r = InterpolateLinear(run.t, run[Channel::kR], t_end);
-        const double u = run.Has(Channel::kU) ? InterpolateLinear(run.t, run[Channel::kU], t_end) : approach_speed;
-        const double v = run.Has(Channel::kV) ? InterpolateLinear(run.t, run[Channel::kV], t_end) : 0.0;
-        const double r_prime = r * length / std::hypot(u, v);
-        steps.Push(Json::Object()
-                       .Set("rudder_deg", spec.spiral_steps_deg[k])
-                       .Set("r_degps", RadToDeg(r))
-                       .Set("r_prime", r_prime));
-        char buf[120];
-        std::snprintf(buf, sizeof(buf), "  %4zu  %10.2f  %8.4f  %8.4f\n", k + 1, spec.spiral_steps_deg[k], RadToDeg(r),
-                      r_prime);
-        *text += buf;
-      }
-      // Hysteresis (standards.md §5): the two legs (starboard to port, then back) at the same rudder
-      // angle. A course-unstable ship turns the other way on the return leg near midship: the loop's
-      // width is the range of rudder angles where the legs' yaw rates differ in sign, its height the
-      // largest difference of r' between the legs.
-      Json result = Json::Object().Set("hold_s", spec.spiral_hold_s).Set("steps", steps);
-      const std::size_t n = steps.size();
-      const std::size_t half = (spec.spiral_steps_deg.size() + 1) / 2;  // first leg: +MAX ... -MAX
-      if (n == spec.spiral_steps_deg.size()) {
-        double width_lo = 1e9, width_hi = -1e9, height = 0.0;
-        for (std::size_t i = 0; i < half; ++i) {
-          for (std::size_t j = half; j < n; ++j) {
-            if (steps[i]["rudder_deg"].AsNumber() != steps[j]["rudder_deg"].AsNumber()) continue;
-            const double a = steps[i]["r_prime"].AsNumber(), b = steps[j]["r_prime"].AsNumber();
-            height = std::max(height, std::abs(a - b));
-            if (a * b < 0) {
-              width_lo = std::min(width_lo, steps[i]["rudder_deg"].AsNumber());
-              width_hi = std::max(width_hi, steps[i]["rudder_deg"].AsNumber());
-            }
-          }
-        }
-        const double width = width_hi >= width_lo ? width_hi - width_lo : 0.0;
-        result.Set("loop_width_deg", width).Set("loop_height_r_prime", height);
-        char buf[160];
-        std::snprintf(buf, sizeof(buf), "  hysteresis loop: width %.2f deg, height %.4f in r' (%s)\n", width, height,
-                      width > 0 ? "course-unstable" : "no loop: course-stable");
-        *text += buf;
-      } else {
-        result.Set("note", "the record ends before the spiral is complete: no hysteresis loop");
-      }
-      return result;
-    }
+    case ManoeuvreType::kSpiral:
+      return SpiralCharacteristicsOf(run, spec, length, approach_speed, text);
+    case ManoeuvreType::kStop:
+      return StoppingCharacteristicsOf(run, length, approach_speed, text);
     case ManoeuvreType::kRudderTable: {
       Json j = Json::Object();
       j.Set("duration_s", run.t.back() - run.t.front());

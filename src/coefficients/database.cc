@@ -66,6 +66,12 @@ const std::vector<ParticularInfo>& Ship::KnownParticulars() {
       {"A_T", "m^2", "frontal projected windage area"},
       {"A_L", "m^2", "lateral projected windage area"},
       {"rho_air", "kg/m^3", "air density (default 1.225)"},
+      // Windage geometry of Fujiwara's regression (docs/harbour.md, the harbour family's wind).
+      {"A_OD", "m^2", "lateral projected area of the superstructure and deck items"},
+      {"LCW", "m", "midship to the centroid of A_L (forward positive)"},
+      {"LCBR", "m", "midship to the centroid of A_OD (forward positive)"},
+      {"HBR", "m", "height of the top of the superstructure above the waterline"},
+      {"HC", "m", "height of the centroid of A_L above the waterline"},
   };
   return known;
 }
@@ -315,7 +321,7 @@ class Reader {
     c.line = e->GetLineNum();
     std::string why;
     if (!AcceptsCoefficient(family, c.name, &why)) Fail(e, "unknown coefficient name: " + why);
-    if (family == Family::kAbkowitz && !IsWindCoefficient(c.name)) ParseTermName(c.name, &c.term, &why);
+    if (TraitsOf(family).abkowitz_terms && !IsWindCoefficient(c.name)) ParseTermName(c.name, &c.term, &why);
     c.quantity = Number(e, "value", "coefficient " + c.name);
     if (e->Attribute("std_error") != nullptr) {
       c.std_error = Number(e, "std_error", "coefficient " + c.name + " std_error");
@@ -334,19 +340,25 @@ class Reader {
     set.line = e->GetLineNum();
     set.name = Required(e, "name");
     set.model = Enum(e, "model", kModelKindTable,
-                     "linear or nonlinear (the Abkowitz family) or mmg (the MMG family)");
+                     "linear or nonlinear (the Abkowitz family), mmg (the MMG family) or mmg-harbour (the harbour "
+                     "family)");
     const Family family = FamilyOf(set.model);
-    if (family == Family::kAbkowitz) {
+    const FamilyTraits& traits = TraitsOf(family);
+    if (traits.abkowitz_terms) {
       set.normalisation = Enum(e, "normalisation", kSpeedNormalisationTable);
       set.rigid_body = Enum(e, "rigid_body", kRigidBodyTermsTable);
       set.rudder_sign = Enum(e, "rudder_sign", kRudderSignTable);
     } else {
       // MMG: the prime system is fixed (docs/mmg.md) and the rudder is starboard positive.
       for (const char* a : {"normalisation", "rigid_body"}) {
-        if (e->Attribute(a) != nullptr) Fail(e, std::string("attribute ") + a + " belongs to Abkowitz sets, not to model=\"mmg\"");
+        if (e->Attribute(a) != nullptr) {
+          Fail(e, std::string("attribute ") + a + " belongs to Abkowitz sets, not to model=\"" + traits.model_attribute + "\"");
+        }
       }
       if (e->Attribute("rudder_sign") != nullptr) set.rudder_sign = Enum(e, "rudder_sign", kRudderSignTable);
-      if (set.rudder_sign != RudderSign::kStarboard) Fail(e, "an MMG set is starboard positive (rudder_sign=\"starboard\")");
+      if (set.rudder_sign != RudderSign::kStarboard) {
+        Fail(e, std::string("a set of model=\"") + traits.model_attribute + "\" is starboard positive (rudder_sign=\"starboard\")");
+      }
     }
     std::set<std::string> canonical;
     std::vector<std::string> pending;  // comments waiting for the element they precede
@@ -363,7 +375,7 @@ class Reader {
         set.citation_comments = std::move(pending);
       } else if (tag == "coefficient") {
         Coefficient coefficient = ReadCoefficient(c, family);
-        const bool monomial = family == Family::kAbkowitz && !IsWindCoefficient(coefficient.name);
+        const bool monomial = traits.abkowitz_terms && !IsWindCoefficient(coefficient.name);
         const std::string key = monomial ? CanonicalTermName(coefficient.term) : "#" + coefficient.name;
         if (!canonical.insert(key).second) {
           Fail(c, "duplicate coefficient " + coefficient.name + " in set '" + set.name +
@@ -382,7 +394,7 @@ class Reader {
     }
     set.trailing_comments = std::move(pending);
     // An MMG set may be declared empty, to be filled from the particulars (shipfit fill).
-    if (set.coefficients.empty() && family == Family::kAbkowitz) Fail(e, "set '" + set.name + "' has no coefficient");
+    if (set.coefficients.empty() && !traits.may_be_empty) Fail(e, "set '" + set.name + "' has no coefficient");
     return set;
   }
 
@@ -549,11 +561,13 @@ std::string Escape(const std::string& s, bool in_attribute = true) {
 
 void Comments(const std::vector<std::string>& comments, int level, std::string* out) {
   for (const std::string& c : comments) {
+    // XML 1.0 forbids "--" inside a comment and a comment ending in "-": a hyphen pair is written
+    // "- -" (tinyxml2 reads such comments; xmllint and Python's parsers refuse them).
     std::string text = c;
-    // "-->" would end the comment early (it cannot come from a file that parsed).
-    for (std::size_t at = text.find("-->"); at != std::string::npos; at = text.find("-->", at)) {
-      text.replace(at, 3, "-- >");
+    for (std::size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at)) {
+      text.insert(at + 1, " ");
     }
+    if (!text.empty() && text.back() == '-') text += ' ';
     Indent(out, level);
     *out += "<!--" + text + "-->\n";
   }
@@ -603,7 +617,7 @@ std::string DatabaseToXml(const Database& db) {
       Indent(&out, 2);
       out += "<coefficient_set name=\"" + Escape(set.name) + "\" model=\"" + EnumToString(kModelKindTable, set.model) +
              "\"";
-      if (FamilyOf(set.model) == Family::kAbkowitz) {
+      if (TraitsOf(set.model).abkowitz_terms) {
         out += " normalisation=\"" + EnumToString(kSpeedNormalisationTable, set.normalisation) + "\" rigid_body=\"" +
                EnumToString(kRigidBodyTermsTable, set.rigid_body) + "\" rudder_sign=\"" +
                EnumToString(kRudderSignTable, set.rudder_sign) + "\"";

@@ -834,6 +834,11 @@ std::vector<std::string> FillableWindNames() { return WindNames(); }
 FillMethod ResolveFillMethod(const FillOptions& options, const Ship& ship) {
   const int index = TargetIndex(options, ship);
   const CoefficientSet* set = index >= 0 ? &ship.sets[static_cast<std::size_t>(index)] : nullptr;
+  if (set != nullptr && FamilyOf(set->model) == Family::kMmgHarbour) {
+    throw InputError("ship '" + ship.id + "', set '" + set->name + "' is a harbour set (model=\"mmg-harbour\"): no "
+                     "method of shipfit fill estimates its four-quadrant coefficients; take them from tank tests "
+                     "(docs/harbour.md) or fit them to trials");
+  }
   const bool mmg_set = set != nullptr && FamilyOf(set->model) == Family::kMmg;
   if (!options.method) return mmg_set ? FillMethod::kMmg : FillMethod::kClarke1983;
   if (set != nullptr) {

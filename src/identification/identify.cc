@@ -109,7 +109,7 @@ std::string DescribeReferenceSpeed(const Model& model, const IdentificationOptio
   switch (options.reference) {
     case ReferenceSpeedSource::kModel:
       return "the model's reference speed (" +
-             (model.family() == Family::kAbkowitz ? "U0 = " + FormatDouble(first_speed) + " m/s"
+             (TraitsOf(model.family()).abkowitz_terms ? "U0 = " + FormatDouble(first_speed) + " m/s"
                                                    : std::string("not used by this family")) + ")";
     case ReferenceSpeedSource::kGiven:
       return "--reference-speed " + FormatDouble(options.reference_speed) + " m/s";

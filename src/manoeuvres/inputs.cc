@@ -89,12 +89,14 @@ void InputSchedule::Prepare(const Model& model, double approach_speed, std::vect
                      "--rpm self-propelled, or an n_rps column");
   }
   if (n.given) {
+    // The family says which revolutions it takes (the Abkowitz family n > 0, the MMG standard
+    // method n >= 0, the harbour family any sign); the message says where.
     const std::vector<double> values = n.recorded() ? n.values : std::vector<double>{n.constant};
     for (std::size_t i = 0; i < values.size(); ++i) {
-      if (!(values[i] > 0) || !std::isfinite(values[i])) {
-        throw InputError("propeller revolutions must be positive (" + (n.source.empty() ? "n" : n.source) + ": " +
-                         FormatDouble(values[i]) + (n.recorded() ? " at t = " + FormatDouble(n.t[i]) + " s" : "") +
-                         ")");
+      const std::string problem = model.RevolutionsProblem(values[i]);
+      if (!problem.empty()) {
+        throw InputError(problem + " (" + (n.source.empty() ? "n" : n.source) + ": " + FormatDouble(values[i]) +
+                         " rps" + (n.recorded() ? " at t = " + FormatDouble(n.t[i]) + " s" : "") + ")");
       }
     }
   }
@@ -114,9 +116,9 @@ void InputSchedule::Prepare(const Model& model, double approach_speed, std::vect
 }
 
 void InputSchedule::SetRevolutions(double value, const std::string& option) {
-  if (!(value > 0) || value > 1000 || !std::isfinite(value)) {
+  if (!(std::abs(value) <= 1000) || !std::isfinite(value)) {
     throw InputError(option + " '" + FormatDouble(value) +
-                     "': expected revolutions per second in (0, 1000] or self-propelled");
+                     "': expected revolutions per second in [-1000, 1000] (negative: astern) or self-propelled");
   }
   n = InputChannel::Constant(value, option);
   self_propelled = false;
@@ -129,7 +131,8 @@ void InputSchedule::SetRevolutions(const std::string& text, const std::string& o
   }
   double value = 0.0;
   if (!ParseDecimal(text, &value)) {
-    throw InputError(option + " '" + text + "': expected revolutions per second in (0, 1000] or self-propelled");
+    throw InputError(option + " '" + text +
+                     "': expected revolutions per second in [-1000, 1000] (negative: astern) or self-propelled");
   }
   SetRevolutions(value, option);
 }

@@ -13,8 +13,8 @@ namespace {
 
 [[noreturn]] void Bad(const std::string& text, const std::string& why) {
   throw InputError("manoeuvre '" + text + "': " + why +
-                   " (expected turn:ANGLE, zigzag:ANGLE/CHECK, pullout:ANGLE, spiral[:MAX/HOLD_S] or "
-                   "rudder:FILE.csv)");
+                   " (expected turn:ANGLE, zigzag:ANGLE/CHECK, pullout:ANGLE, spiral[:MAX/HOLD_S], "
+                   "stop:N_RPS/RAMP_S or rudder:FILE.csv)");
 }
 
 double Number(const std::string& text, const std::string& field, const char* what) {
@@ -25,6 +25,27 @@ double Number(const std::string& text, const std::string& field, const char* wha
 }
 
 }  // namespace
+
+const std::vector<ManoeuvreTraits>& ManoeuvreTypes() {
+  static const std::vector<ManoeuvreTraits> table = {
+      {ManoeuvreType::kTurn, "turn:ANGLE", true, {"advance_m", "transfer_m", "t90_s", "t180_s", "tactical_diameter_m"}},
+      {ManoeuvreType::kZigzag, "zigzag:ANGLE/CHECK", true,
+       {"overshoots_deg_1", "overshoots_deg_2", "initial_turning_time_s", "period_s"}},
+      {ManoeuvreType::kPullout, "pullout:ANGLE", true, {"residual_yaw_rate_degps", "time_constant_s"}},
+      {ManoeuvreType::kSpiral, "spiral[:MAX/HOLD_S]", false, {}},
+      {ManoeuvreType::kRudderTable, "rudder:FILE.csv", false, {}},
+      {ManoeuvreType::kStop, "stop:N_RPS/RAMP_S", true,
+       {"head_reach_m", "track_reach_m", "lateral_deviation_m", "time_to_stop_s"}},
+  };
+  return table;
+}
+
+const ManoeuvreTraits& TraitsOf(ManoeuvreType type) {
+  for (const ManoeuvreTraits& t : ManoeuvreTypes()) {
+    if (t.type == type) return t;
+  }
+  return ManoeuvreTypes().front();
+}
 
 ManoeuvreSpec ManoeuvreSpec::Parse(const std::string& text) {
   ManoeuvreSpec spec;
@@ -71,6 +92,17 @@ ManoeuvreSpec ManoeuvreSpec::Parse(const std::string& text) {
       spec.rudder_deg = spec.spiral_max_deg;
       break;
     }
+    case ManoeuvreType::kStop: {
+      const auto parts = Split(arg, '/');
+      if (parts.size() != 2) Bad(text, "a stopping manoeuvre is given as N_RPS/RAMP_S, e.g. stop:-8/5");
+      spec.stop_revolutions = Number(text, parts[0], "ordered revolutions");
+      spec.stop_ramp_s = Number(text, parts[1], "ramp time");
+      if (!(std::abs(spec.stop_revolutions) <= 1000.0)) Bad(text, "the ordered revolutions must lie in [-1000, 1000] rps");
+      if (!(spec.stop_ramp_s >= 0.0) || spec.stop_ramp_s > 3600.0) Bad(text, "the ramp time must lie in [0, 3600] s");
+      spec.rudder_deg = 0.0;
+      spec.side = 1;
+      break;
+    }
     case ManoeuvreType::kRudderTable: {
       if (arg.empty()) Bad(text, "the rudder table file is missing");
       spec.table_file = arg;
@@ -113,6 +145,10 @@ std::string ManoeuvreSpec::Describe() const {
       break;
     case ManoeuvreType::kRudderTable:
       std::snprintf(buf, sizeof(buf), "rudder table %s", table_file.c_str());
+      break;
+    case ManoeuvreType::kStop:
+      std::snprintf(buf, sizeof(buf), "stopping: propeller to %g rps in %g s, rudder amidships", stop_revolutions,
+                    stop_ramp_s);
       break;
   }
   return buf;

@@ -87,6 +87,9 @@ class RudderProgramme {
       case ManoeuvreType::kRudderTable:
         command_ = DegToRad(InterpolateLinear(spec.table_t, spec.table_delta_deg, 0.0));
         break;
+      case ManoeuvreType::kStop:
+        command_ = 0.0;  // rudder amidships; the revolutions are the order
+        break;
     }
   }
 
@@ -105,9 +108,21 @@ class RudderProgramme {
   void SetNeutral(double neutral) { neutral_ = neutral; }
   // The heading at the first execute (0 for a run from the approach).
   void SetStartHeading(double psi) { psi_start_ = psi; }
+  // A stopping manoeuvre is complete when u falls to this speed (dead in the water).
+  void SetStopSpeed(double u) { stop_speed_ = u; }
 
-  // The next scheduled change of the command after t (table breakpoints, spiral steps).
+  // The kinks of a stopping manoeuvre's revolutions (the end of the ramp, n passing 0).
+  void SetInputBreakpoints(std::vector<double> times) { input_breaks_ = std::move(times); }
+
+  // The next scheduled change of the command or of an ordered input after t (table breakpoints, spiral
+  // steps, the kinks of a stopping manoeuvre's revolutions).
   double NextBreakpoint(double t) const {
+    if (spec_.type == ManoeuvreType::kStop) {
+      for (double b : input_breaks_) {
+        if (b > t + 1e-12) return b;
+      }
+      return kInf;
+    }
     if (spec_.type == ManoeuvreType::kRudderTable) {
       const auto it = std::upper_bound(spec_.table_t.begin(), spec_.table_t.end(), t + 1e-12);
       return it == spec_.table_t.end() ? kInf : *it;
@@ -147,6 +162,7 @@ class RudderProgramme {
       case kPulloutRelease: return side_ * dpsi - DegToRad(360.0);
       case kZigzagSwitch: return check_side_ * dpsi - DegToRad(spec_.check_deg);
       case kZigzagPeak: return check_side_ * x[kR];
+      case kStopped: return stop_speed_ - x[kU];
       case kNone: break;
     }
     return -1.0;
@@ -155,6 +171,9 @@ class RudderProgramme {
   // Returns true when the manoeuvre is complete at t. May extend *t_end.
   bool OnEvent(double t, std::vector<double>* executes, double* t_end) {
     switch (event_) {
+      case kStopped:
+        event_ = kNone;
+        return true;
       case kTurnComplete:
         event_ = kNone;
         return true;
@@ -186,6 +205,7 @@ class RudderProgramme {
       case ManoeuvreType::kTurn: event_ = complete_on_event_ ? kTurnComplete : kNone; break;
       case ManoeuvreType::kPullout: event_ = kPulloutRelease; break;
       case ManoeuvreType::kZigzag: event_ = kZigzagSwitch; break;
+      case ManoeuvreType::kStop: event_ = complete_on_event_ ? kStopped : kNone; break;
       default: event_ = kNone;
     }
   }
@@ -194,7 +214,7 @@ class RudderProgramme {
   static constexpr double kZigzagMargin = 10.0;    // [s] recorded past the last peak
 
  private:
-  enum Event { kNone, kTurnComplete, kPulloutRelease, kZigzagSwitch, kZigzagPeak };
+  enum Event { kNone, kTurnComplete, kPulloutRelease, kZigzagSwitch, kZigzagPeak, kStopped };
   const ManoeuvreSpec& spec_;
   bool complete_on_event_;
   const Source& source_;
@@ -203,6 +223,8 @@ class RudderProgramme {
   double command_ = 0.0;
   double neutral_ = 0.0;
   double psi_start_ = 0.0;
+  double stop_speed_ = 0.0;
+  std::vector<double> input_breaks_;
   Event event_ = kNone;
 };
 
@@ -253,8 +275,17 @@ struct Rhs {
     const double kink = t_reset + std::abs(e0) / model->rudder_rate_max();
     return e0 != 0.0 && kink > t + 1e-12 ? kink : std::numeric_limits<double>::infinity();
   }
+  // The rudder follows the table (the actual angle of a record).
+  bool as_recorded = false;
   void operator()(double t, const Vec7& x, Vec7* x_dot) const {
     const double command = programme->Command(t, x);
+    if (as_recorded) {
+      Vec7 xs = x;
+      xs[kDelta] = std::clamp(command, -model->rudder_max(), model->rudder_max());
+      model->Derivative<double>(p, xs, command, inputs->At(t), approach_speed, x_dot, nullptr);
+      (*x_dot)[kDelta] = 0.0;  // the state's rudder is not integrated: the table is the rudder
+      return;
+    }
     if (!exact_servo) {
       model->Derivative<double>(p, x, command, inputs->At(t), approach_speed, x_dot, nullptr);
       return;
@@ -320,10 +351,15 @@ class Recorder {
   }
 
   double next_sample() const { return next_; }
+  bool as_recorded = false;  // the table is the rudder (Rhs::as_recorded)
 
-  void Record(double t, const Vec7& x) {
+  void Record(double t, const Vec7& x_state) {
     next_ = t0_ + static_cast<double>(++count_) * config_.sample;
     if (out_ == nullptr || !config_.store) return;
+    Vec7 x = x_state;
+    if (as_recorded) {
+      x[kDelta] = std::clamp(programme_.Command(t, x), -model_.rudder_max(), model_.rudder_max());
+    }
     out_->t.push_back(t);
     (*out_)[Channel::kX].push_back(x[kX0]);
     (*out_)[Channel::kY].push_back(x[kY0]);
@@ -385,6 +421,8 @@ void CheckRudderOrders(const ManoeuvreSpec& spec, const Model& model, const std:
     case ManoeuvreType::kRudderTable:
       for (double d : spec.table_delta_deg) largest = std::max(largest, std::abs(d));
       break;
+    case ManoeuvreType::kStop:
+      break;  // rudder amidships
   }
   const double limit = RadToDeg(model.rudder_max());
   if (largest > limit * (1.0 + 1e-9)) {
@@ -469,6 +507,36 @@ std::string Divergence(const Model& model, const SimulationConfig& config, const
   return bad;
 }
 
+// A stopping manoeuvre starts from the approach at constant revolutions: given, else self-propelled.
+void PrepareStoppingApproach(const ManoeuvreSpec& manoeuvre, InputSchedule* inputs) {
+  if (inputs->n.recorded()) {
+    throw InputError(manoeuvre.text + ": a stopping manoeuvre orders the revolutions itself; give the approach "
+                     "revolutions as a constant (rpm N or self-propelled), not a recorded n_rps channel");
+  }
+  if (!inputs->n.given && !inputs->self_propelled) inputs->SetSelfPropelled();
+}
+
+// The stopping order: from the approach's revolutions to the ordered ones, linearly over the ramp from t0. Returns
+// the kinks of n (n passing 0, the end of the ramp), step boundaries of the integration.
+std::vector<double> StoppingOrder(const Model& model, const ManoeuvreSpec& manoeuvre, double t0, InputSchedule* inputs) {
+  const double n_approach = inputs->n.constant, n_order = manoeuvre.stop_revolutions;
+  const std::string problem = model.RevolutionsProblem(n_order);
+  if (!problem.empty()) throw InputError(manoeuvre.text + ": " + problem);
+  InputChannel order;
+  order.given = true;
+  order.source = inputs->n.source + ", then the stopping order";
+  const double ramp = manoeuvre.stop_ramp_s;
+  order.t = {t0, t0 + std::max(ramp, 1e-9)};
+  order.values = {ramp > 0 ? n_approach : n_order, n_order};
+  std::vector<double> breaks;
+  if (ramp > 0) {
+    if (n_approach * n_order < 0) breaks.push_back(t0 + ramp * n_approach / (n_approach - n_order));
+    breaks.push_back(t0 + ramp);
+  }
+  inputs->n = order;
+  return breaks;
+}
+
 }  // namespace
 
 SimulationStatus Simulate(const Model& model, const ManoeuvreSpec& manoeuvre, const SimulationConfig& config,
@@ -482,7 +550,10 @@ SimulationStatus Simulate(const Model& model, const ManoeuvreSpec& manoeuvre, co
   const double n_start = inputs.n.given ? inputs.n.At(t0) : 0.0;
   const double u0 = config.approach_speed > 0 ? config.approach_speed : model.ReferenceSpeed(n_start);
   SimulationStatus status;
+  const bool stopping = manoeuvre.type == ManoeuvreType::kStop;
+  if (stopping) PrepareStoppingApproach(manoeuvre, &inputs);
   inputs.Prepare(model, u0, &status.notes);
+  const std::vector<double> input_breaks = stopping ? StoppingOrder(model, manoeuvre, t0, &inputs) : std::vector<double>();
   status.approach_speed = u0;
   status.revolutions = inputs.n.At(t0);
   const double* p = parameters != nullptr ? parameters->data() : model.parameters().data();
@@ -490,12 +561,15 @@ SimulationStatus Simulate(const Model& model, const ManoeuvreSpec& manoeuvre, co
 
   const bool to_completion = config.duration <= 0;
   RudderProgramme programme(manoeuvre, to_completion, config.rudder_command);
+  programme.SetInputBreakpoints(input_breaks);
+  programme.SetStopSpeed(0.01 * u0);
   programme.Start();
   const double t_cap = t0 + config.max_duration;
   double t_end = to_completion ? std::min(t_cap, programme.ScheduledEnd()) : t0 + config.duration;
 
   status.execute_times.push_back(t0);
   Rhs rhs{&model, p, u0, &programme, &inputs};
+  rhs.as_recorded = config.rudder_as_recorded && manoeuvre.type == ManoeuvreType::kRudderTable;
   // A caller's command depends on the state: not piecewise constant, so the servo ODE.
   rhs.exact_servo = manoeuvre.type != ManoeuvreType::kRudderTable && model.rudder_lag() < 0.05 &&
                     !config.rudder_command;
@@ -510,6 +584,7 @@ SimulationStatus Simulate(const Model& model, const ManoeuvreSpec& manoeuvre, co
   rhs.Restart(t0, x0);
   integ.Reset(t0, x0);
   Recorder recorder(model, p, u0, programme, inputs, config, out);
+  recorder.as_recorded = rhs.as_recorded;
   recorder.Record(t0, integ.x());
 
   bool complete = false;

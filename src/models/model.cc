@@ -40,6 +40,15 @@ ModelState<double> Model::ApproachState(double speed) const {
 
 double Model::ReferenceSpeed(double /*n*/) const { return design_speed_; }
 
+std::string Model::RevolutionsProblem(double n) const {
+  if (!std::isfinite(n)) return "propeller revolutions must be finite";
+  if (!(n > 0)) {
+    return "the Abkowitz family expands about a propeller turning ahead: revolutions must be positive (cut the "
+           "record before the propeller stops or reverses, e.g. shipfit import --to T)";
+  }
+  return "";
+}
+
 std::optional<double> Model::SelfPropulsionRevolutions(double speed) const {
   if (!NeedsRevolutions()) return std::nullopt;
   const double* p = parameters_.data();
@@ -117,7 +126,7 @@ void Model::BuildCommon(const Ship& ship, const CoefficientSet& set, Family fami
   rudder_lag_ = tc;
 
   for (const Coefficient& c : set.coefficients) {
-    const bool odd = FamilyOf(set.model) == Family::kAbkowitz && !IsWindCoefficient(c.name) && c.term.OddInRudder();
+    const bool odd = TraitsOf(set.model).abkowitz_terms && !IsWindCoefficient(c.name) && c.term.OddInRudder();
     const double sign = (set.rudder_sign == RudderSign::kPort && odd) ? -1.0 : 1.0;
     parameters_.push_back(sign * c.value());
     signs_.push_back(sign);

@@ -3,6 +3,7 @@
 // here (docs/simulation.md, "Adding a model family").
 #include "shipfit/coefficients/schema.h"
 #include "shipfit/models/abkowitz_model.h"
+#include "shipfit/models/harbour_model.h"
 #include "shipfit/models/mmg_model.h"
 #include "shipfit/models/model.h"
 
@@ -12,6 +13,7 @@ std::shared_ptr<const Model> BuildModel(const Ship& ship, const CoefficientSet& 
   switch (FamilyOf(set.model)) {
     case Family::kAbkowitz: return std::make_shared<const AbkowitzModel>(AbkowitzModel::Build(ship, set, options));
     case Family::kMmg: return std::make_shared<const MmgModel>(MmgModel::Build(ship, set, options));
+    case Family::kMmgHarbour: return std::make_shared<const HarbourModel>(HarbourModel::Build(ship, set, options));
   }
   return nullptr;
 }

@@ -374,10 +374,18 @@ std::optional<ManoeuvreSpec> RecogniseManoeuvre(const Trajectory& trial, double*
       std::size_t i = plateaus[k].last;
       while (i + 1 < rec.deg.size() && std::abs(rec.deg[i + 1] - rec.deg[plateaus[k].last]) < 0.05 * a) ++i;
       const double dpsi = RadToDeg(HeadingAt(trial, rec.t[i]) - psi0);
-      if (std::isfinite(dpsi)) checks.push_back(std::abs(dpsi));
+      if (std::isfinite(dpsi)) {
+        // A zigzag switches when the heading has turned the way the rudder pushed it.
+        if (dpsi * plateaus[k].sign <= 0) return std::nullopt;
+        checks.push_back(std::abs(dpsi));
+      }
     }
     const double check = Median(checks);
     if (!(check >= 0.5)) return std::nullopt;
+    // ... and at the same heading change every time (random steering, berthing: not a zigzag).
+    for (double c : checks) {
+      if (std::abs(c - check) > std::max(2.0, 0.3 * check)) return std::nullopt;
+    }
     // Check headings are whole degrees in practice, and the standard zigzags (10/10, 20/20) check
     // at the rudder angle: an estimate within 1.5 deg of it is taken as it (the heading at a
     // switch is read from noisy samples a little late).
@@ -513,7 +521,8 @@ std::size_t PredictionStart(const Model& model, const Trajectory& trial, const s
   if (i0 + 1 >= trial.size()) {
     throw InputError(file + ": no sample with weight > 0 and finite position and heading to predict from");
   }
-  if (!trial.Has(Channel::kU)) return i0;
+  // A family that takes any surge speed (the harbour family) starts at the first sample, whatever the speed.
+  if (!trial.Has(Channel::kU) || !std::isfinite(model.limits().min_surge_fraction)) return i0;
   InputSchedule in = options.inputs;
   in.AddRecorded(trial, file);
   const std::size_t first = i0;
@@ -574,15 +583,30 @@ std::optional<ManoeuvreSpec> TrialManoeuvre(const Trajectory& trial, TrialPredic
 }
 
 // The recorded rudder as a rudder table to replay.
+// Whether a recorded actual angle is replayed as the rudder itself (PredictionOptions::rudder_replay).
+bool RudderAsRecorded(const Model& model, const RudderRecord& rudder, const PredictionOptions& options) {
+  if (rudder.source != "delta_deg" || options.rudder_replay == RudderReplay::kServo) return false;
+  if (options.rudder_replay == RudderReplay::kRecord) return true;
+  // Twice the servo's rate and more than a degree in one sample: not the measurement noise of a rudder that
+  // the servo moved (0.1 deg at 10 Hz is 1.4 deg/s of apparent rate), but a rudder no servo of this ship moves.
+  const double rate_max = 2.0 * RadToDeg(model.rudder_rate_max());
+  for (std::size_t i = 1; i < rudder.t.size(); ++i) {
+    const double dt = rudder.t[i] - rudder.t[i - 1];
+    const double step = std::abs(rudder.deg[i] - rudder.deg[i - 1]);
+    if (dt > 0 && step > 1.0 && step > rate_max * dt) return true;
+  }
+  return false;
+}
+
 ManoeuvreSpec RudderTable(const Model& model, const RudderRecord& rudder, const std::string& file,
-                          const PredictionOptions& options) {
+                          const PredictionOptions& options, bool as_recorded) {
   ManoeuvreSpec table;
   table.type = ManoeuvreType::kRudderTable;
   table.text = "rudder:" + file;
   table.table_file = file;
   table.table_t = rudder.t;
   table.table_delta_deg = rudder.deg;
-  if (rudder.source == "delta_deg" && options.rudder_lead) {
+  if (rudder.source == "delta_deg" && options.rudder_lead && !as_recorded) {
     // Command = delta + T_R d(delta)/dt: the servo's first-order lag then reproduces the record.
     const std::size_t n = rudder.t.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -747,7 +771,8 @@ TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, con
   config.sample = SampleInterval(trial);
   config.extra_channels = true;
   config.envelope = RecordEnvelope(trial, x0, length, options);
-  const ManoeuvreSpec table = RudderTable(model, rudder, file, options);
+  config.rudder_as_recorded = RudderAsRecorded(model, rudder, options);
+  const ManoeuvreSpec table = RudderTable(model, rudder, file, options, config.rudder_as_recorded);
 
   const bool closed = options.closed_loop == ClosedLoop::kAuto && spec && spec->type == ManoeuvreType::kZigzag;
   result.mode = closed ? "closed_loop" : "replay";

@@ -22,10 +22,16 @@ bool InPreset(const CoefficientSet& set, const Coefficient& c, FreePreset preset
   // The hull monomial's degree: Abkowitz terms, or MMG X/Y/N v r names; 0 for the rest.
   bool hydro = !c.term.IsAcceleration() && !IsWindCoefficient(c.name);
   int degree = c.term.Degree();
-  if (FamilyOf(set.model) == Family::kMmg) {
+  const FamilyTraits& family = TraitsOf(set.model);
+  if (family.hull_monomials) {
     int eq = 0, pv = 0, pr = 0;
     hydro = ParseMmgHullName(c.name, &eq, &pv, &pr);
     degree = pv + pr;
+  } else if (!family.abkowitz_terms) {
+    // Named hull terms (the harbour family's Yv, Xvr, CD, ...) by the degree the schema gives them.
+    const NamedCoefficientInfo* info = FindNamedCoefficient(family.family, c.name);
+    degree = info != nullptr ? info->hull_degree : 0;
+    hydro = degree > 0;
   }
   switch (preset) {
     case FreePreset::kLinear:

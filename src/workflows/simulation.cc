@@ -100,7 +100,15 @@ void RunManoeuvre(const Ship& ship, const CoefficientSet& set, const Model& mode
     throw InputError(Prefixed(options.source, "ship '" + ship.id + "', set '" + set.name + "': " + status.message));
   }
   const double u0 = status.approach_speed;
-  result->revolutions = config.inputs.DescribeRevolutions(status.revolutions);
+  if (spec.type == ManoeuvreType::kStop) {
+    // The stopping order drives the revolutions: from the approach's (given, or self-propelled) to the order.
+    InputSchedule approach = config.inputs;
+    if (!approach.n.given) approach.SetSelfPropelled();
+    result->revolutions = approach.DescribeRevolutions(status.revolutions) + ", then ordered to " +
+                          FormatDouble(spec.stop_revolutions) + " rps in " + FormatDouble(spec.stop_ramp_s) + " s";
+  } else {
+    result->revolutions = config.inputs.DescribeRevolutions(status.revolutions);
+  }
   result->run.comments = RunComments(ship, set, model, spec, options, *result);
   result->summary = ComputeCharacteristics(result->run, spec, model.length(), u0, &result->characteristics_text);
   if (!options.noise.empty()) {
@@ -115,7 +123,7 @@ void RunManoeuvre(const Ship& ship, const CoefficientSet& set, const Model& mode
       .Set("integrator_steps", static_cast<double>(status.statistics.steps));
   summary.Set("status", status.reason == SimulationStatus::kManoeuvreComplete ? "complete" : "end_time");
   summary.Set("model_family", EnumToString(kFamilyTable, model.family()));
-  summary.Set("rpm_rps", status.revolutions > 0 ? Json(status.revolutions) : Json());
+  summary.Set("rpm_rps", status.revolutions != 0.0 ? Json(status.revolutions) : Json());
 }
 
 }  // namespace shipfit

@@ -67,18 +67,7 @@ std::map<std::string, double> UncertaintyStd(const Json& document, const std::st
 }
 
 std::vector<std::string> DefaultValidationMetrics(const ManoeuvreSpec& spec) {
-  switch (spec.type) {
-    case ManoeuvreType::kTurn:
-      return {"advance_m", "transfer_m", "t90_s", "t180_s", "tactical_diameter_m"};
-    case ManoeuvreType::kZigzag:
-      return {"overshoots_deg_1", "overshoots_deg_2", "initial_turning_time_s", "period_s"};
-    case ManoeuvreType::kPullout:
-      return {"residual_yaw_rate_degps", "time_constant_s"};
-    case ManoeuvreType::kSpiral:
-    case ManoeuvreType::kRudderTable:
-      break;
-  }
-  return {};
+  return TraitsOf(spec.type).default_metrics;
 }
 
 std::vector<std::string> ValidationMetrics(const std::vector<std::string>& requested, const ManoeuvreSpec& spec,

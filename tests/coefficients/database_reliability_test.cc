@@ -90,7 +90,7 @@ TEST(DatabaseComments, TheExampleWarningAndTheHeaderSurviveAWriteBack) {
       EXPECT_CONTAINS(written, "<!-- EXAMPLE ONLY: a fictitious 150 m single-screw cargo ship");
       EXPECT_CONTAINS(written, "neither describes a real ship. Do not use for design.");
     } else {
-      EXPECT_CONTAINS(written, "<!-- Mariner class cargo ship. Built from shared/data/mariner_chislett1965.csv");
+      EXPECT_CONTAINS(written, "<!-- Mariner class cargo ship. Built from the derivatives of Chislett & Strom-Tejsen (1965)");
     }
     // The comment stands where it stood: before the root element.
     EXPECT_LT(written.find("<!--"), written.find("<shipfit_database"));

@@ -24,7 +24,7 @@ double Value(const std::vector<EstimatedValue>& values, const std::string& name)
   return v == nullptr ? std::nan("") : v->value;
 }
 
-// KVLCC2 full scale (docs/mmg.md; /work/shared/data/kvlcc2_mmg_yasukawa2015.csv).
+// KVLCC2 full scale (docs/mmg.md; Yasukawa & Yoshimura 2015, Table 1).
 MmgParticulars Kvlcc2() {
   MmgParticulars p;
   p.L = 320.0;

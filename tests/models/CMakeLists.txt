@@ -1,2 +1,2 @@
-shipfit_add_test(models_test SOURCES abkowitz_model_test.cc mmg_model_test.cc
-                 DEPS shipfit::manoeuvres shipfit::analysis Ceres::ceres)
+shipfit_add_test(models_test SOURCES abkowitz_model_test.cc mmg_model_test.cc harbour_model_test.cc
+                 DEPS shipfit::manoeuvres shipfit::analysis shipfit::prediction Ceres::ceres)

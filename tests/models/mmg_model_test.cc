@@ -170,8 +170,19 @@ TEST(MmgModel, RevolutionsAreAnInput) {
   config.duration = 10.0;
   Trajectory run;
   EXPECT_THROW(Simulate(*model, Straight("RevolutionsAreAnInput"), config, &run), InputError);
+  // A propeller at rest is valid (a finite drag, the limit n -> 0 of the thrust) and slows the ship;
+  // astern revolutions are for the four-quadrant family, and the message says so.
   config.inputs.n = InputChannel::Constant(0.0);
-  EXPECT_THROW(Simulate(*model, Straight("RevolutionsAreAnInput"), config, &run), InputError);
+  ASSERT_TRUE(Simulate(*model, Straight("RevolutionsAreAnInput"), config, &run).ok());
+  EXPECT_LT(run[Channel::kU].back(), 1.179 - 0.01);
+  EXPECT_TRUE(std::isfinite(run[Channel::kU].back()));
+  config.inputs.n = InputChannel::Constant(-3.0);
+  try {
+    Simulate(*model, Straight("RevolutionsAreAnInput"), config, &run);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mmg-harbour"), std::string::npos) << e.what();
+  }
   config.inputs.n = InputChannel::Constant(14.0);
   ASSERT_TRUE(Simulate(*model, Straight("RevolutionsAreAnInput"), config, &run).ok());
   EXPECT_GT(run[Channel::kU].back(), 1.179 + 0.01);

@@ -41,7 +41,7 @@ int RunCheck(const CheckArgs& args) {
     for (const CoefficientSet& set : ship.sets) {
       int counts[3] = {0, 0, 0};
       for (const Coefficient& c : set.coefficients) ++counts[static_cast<int>(c.provenance)];
-      if (FamilyOf(set.model) == Family::kAbkowitz) {
+      if (TraitsOf(set.model).abkowitz_terms) {
         std::printf("  set '%s': family abkowitz, %s, %s speed, %s rigid-body terms, %s-positive rudder; %zu "
                     "coefficients (%d published, %d estimated, %d fitted)\n",
                     set.name.c_str(), EnumToString(kModelKindTable, set.model).c_str(),
@@ -50,9 +50,10 @@ int RunCheck(const CheckArgs& args) {
                     EnumToString(kRudderSignTable, set.rudder_sign).c_str(), set.coefficients.size(), counts[0],
                     counts[1], counts[2]);
       } else {
-        std::printf("  set '%s': family mmg (Yasukawa & Yoshimura 2015), starboard-positive rudder; %zu coefficients "
+        std::printf("  set '%s': family %s, starboard-positive rudder; %zu coefficients "
                     "(%d published, %d estimated, %d fitted)\n",
-                    set.name.c_str(), set.coefficients.size(), counts[0], counts[1], counts[2]);
+                    set.name.c_str(), TraitsOf(set.model).description, set.coefficients.size(), counts[0], counts[1],
+                    counts[2]);
       }
       for (const Coefficient& c : set.coefficients) {
         std::printf("    %-8s %14s", c.name.c_str(), c.quantity.text.c_str());

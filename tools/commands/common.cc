@@ -42,8 +42,9 @@ LoadedShip LoadShip(const std::string& ship_reference, const std::string& set_na
 
 void RegisterInputOptions(CLI::App* command, InputArgs* args) {
   command->add_option("--rpm", args->rpm,
-                      "Propeller revolutions in rps (1/s), or self-propelled (the n with X = 0 at the approach "
-                      "speed); default: the n_rps column of a trial or rudder table. An MMG set needs them");
+                      "Propeller revolutions in rps (1/s; negative = astern, mmg-harbour sets), or self-propelled (the n "
+                      "with X = 0 at the approach speed); default: the n_rps column of a trial or rudder table. MMG "
+                      "sets need them");
   command->add_option("--wind", args->wind,
                       "Constant true wind SPEED@FROM_DEG: m/s over ground, direction it comes from, clockwise from "
                       "north (5@90: 5 m/s from the east); default: the recorded wind channels, else calm");

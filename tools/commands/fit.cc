@@ -8,6 +8,7 @@
 #include "commands/common.h"
 #include "commands/output_guard.h"
 #include "shipfit/coefficients/database.h"
+#include "shipfit/coefficients/schema.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/json.h"
@@ -128,7 +129,7 @@ FitSetupOptions MakeSetup(const FitArgs& args, const std::string& ship_id, const
 void PrintSummary(const FitWorkflowResult& result) {
   const IdentificationSummary& summary = result.summary;
   std::printf("%s", summary.BriefReport().c_str());
-  if (result.report["model_family"].AsString() == "abkowitz") {
+  if (result.report["model_family"].AsString() == TraitsOf(Family::kAbkowitz).name) {
     std::printf("approach speed: %s\n", summary.reference_speed.c_str());
   }
   for (const std::string& n : summary.notes) std::printf("note: %s\n", n.c_str());

@@ -174,9 +174,8 @@ int RunPlot(const PlotArgs& args) {
   if (kind == "residuals" && trials.empty()) throw InputError("--kind residuals needs at least one --trial");
   Json characteristics;
   std::string text;
-  const bool want_characteristics = spec && length > 0 && kind != "residuals" &&
-                                    (spec->type == ManoeuvreType::kTurn || spec->type == ManoeuvreType::kZigzag ||
-                                     spec->type == ManoeuvreType::kPullout);
+  const bool want_characteristics =
+      spec && length > 0 && kind != "residuals" && TraitsOf(spec->type).has_characteristics;
   if (want_characteristics) characteristics = ComputeCharacteristics(run, *spec, length, u0, &text);
 
   const std::string run_label = args.label.empty() ? FileName(args.run) : args.label;

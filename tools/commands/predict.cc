@@ -22,6 +22,11 @@ void RegisterPredict(CLI::App* cmd, PredictArgs* args) {
   cmd->add_option("--closed-loop", args->closed_loop,
                   "auto: zigzags switch the rudder on the simulated heading; off: replay every recorded rudder")
       ->check(CLI::IsMember(EnumNames(kClosedLoopTable)));
+  cmd->add_option("--rudder-replay", args->rudder_replay,
+                  "A recorded actual rudder angle (delta_deg): record = the rudder follows it exactly; servo = it is "
+                  "the command of the ship's servo (with its lag compensated); auto (default) = record where it "
+                  "moves faster than the ship's rudder_rate_max_degps, else servo")
+      ->check(CLI::IsMember(EnumNames(kRudderReplayTable)));
   cmd->add_option("--initial-window", args->initial_window,
                   "Seconds of the first samples the measured initial state is estimated from (default 1)");
   cmd->add_option("--reference-speed", args->reference_speed,
@@ -40,6 +45,7 @@ void RegisterPredict(CLI::App* cmd, PredictArgs* args) {
 int RunPredict(const PredictArgs& args) {
   PredictionOptions options;
   EnumFromString(kClosedLoopTable, args.closed_loop, &options.closed_loop);
+  EnumFromString(kRudderReplayTable, args.rudder_replay, &options.rudder_replay);
   options.initial_window = args.initial_window;
   options.reference_speed = args.reference_speed;
   options.integrator.tolerance = args.tolerance;

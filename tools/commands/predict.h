@@ -18,6 +18,7 @@ namespace shipfit::tools {
 struct PredictArgs : ShipArgs, IntegratorArgs {
   std::vector<std::string> trials;
   std::string closed_loop = "auto";
+  std::string rudder_replay = "auto";
   double initial_window = 1.0;
   double reference_speed = 0.0;
   InputArgs inputs;

@@ -1,11 +1,13 @@
 #include "commands/simulate.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
 #include "commands/common.h"
 #include "commands/output_guard.h"
 #include "shipfit/coefficients/database.h"
+#include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/text.h"
@@ -17,7 +19,8 @@ namespace shipfit::tools {
 void RegisterSimulate(CLI::App* cmd, SimulateArgs* args) {
   RegisterShipOptions(cmd, args);
   cmd->add_option("--manoeuvre", args->manoeuvre,
-                  "turn:35 | turn:-35 | zigzag:10/10 | zigzag:-20/20 | pullout:35 | spiral | rudder:FILE.csv")
+                  "turn:35 | turn:-35 | zigzag:10/10 | zigzag:-20/20 | pullout:35 | spiral | stop:-8/5 | "
+                  "rudder:FILE.csv")
       ->required();
   cmd->add_option("--speed", args->speed, "Approach speed U0 in m/s, in (0, 100] (default: the ship's U0)")
       ->check(NumberRange(0.0, 100.0, /*open_low=*/true, "m/s"));
@@ -34,6 +37,10 @@ void RegisterSimulate(CLI::App* cmd, SimulateArgs* args) {
   cmd->add_flag("--neutral-rudder", args->neutral_rudder,
                 "Start from the neutral rudder angle that keeps the approach straight (sets with Y0, N0); "
                 "rudder orders are then relative to it");
+  cmd->add_option("--initial", args->initial,
+                  "Start from this state instead of the steady approach: u=M/S,v=M/S,r=DEG/S[,psi=DEG,delta=DEG] "
+                  "(body velocities of midship; omitted: u = the approach speed, the rest 0; u may be 0 or negative "
+                  "with mmg-harbour sets)");
   RegisterOutOption(cmd, args, "Run CSV to write (t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,delta_deg,...)",
                     /*required=*/true);
   RegisterSummaryOption(cmd, args, "Characteristics JSON to write");
@@ -47,6 +54,40 @@ void RegisterSimulate(CLI::App* cmd, SimulateArgs* args) {
       "--summary turn35.json\n  shipfit simulate --ship coefficients/mariner.xml#mariner --set chislett1965-linear "
       "--manoeuvre zigzag:10/10 --integrator rk4 --step 0.05 --out zz.csv");
 }
+
+namespace {
+
+// "u=0.2,v=0,r=1.5[,psi=10,delta=0]" (m/s, m/s, deg/s, deg, deg) -> the state (u, v, r, x0, y0, psi, delta).
+ModelState<double> ParseInitialState(const std::string& text, double approach_speed) {
+  ModelState<double> x = ModelState<double>::Zero();
+  x[kU] = approach_speed;
+  for (const std::string& item : Split(text, ',')) {
+    const auto eq = item.find('=');
+    double value = 0.0;
+    const std::string key = eq == std::string::npos ? "" : Trim(item.substr(0, eq));
+    if (eq == std::string::npos || !ParseDecimal(Trim(item.substr(eq + 1)), &value)) {
+      throw InputError("--initial '" + text + "': expected KEY=NUMBER items, e.g. u=0.2,v=0,r=1.5");
+    }
+    if (key == "u" || key == "v") {
+      if (!(std::abs(value) <= 100.0)) throw InputError("--initial " + key + "=" + FormatDouble(value) + ": |" + key + "| must be at most 100 m/s");
+      x[key == "u" ? kU : kV] = value;
+    } else if (key == "r") {
+      if (!(std::abs(value) <= 360.0)) throw InputError("--initial r=" + FormatDouble(value) + ": |r| must be at most 360 deg/s");
+      x[kR] = DegToRad(value);
+    } else if (key == "psi") {
+      if (!(std::abs(value) <= 3600.0)) throw InputError("--initial psi=" + FormatDouble(value) + ": |psi| must be at most 3600 deg");
+      x[kPsi] = DegToRad(value);
+    } else if (key == "delta") {
+      if (!(std::abs(value) <= 90.0)) throw InputError("--initial delta=" + FormatDouble(value) + ": |delta| must be at most 90 deg");
+      x[kDelta] = DegToRad(value);
+    } else {
+      throw InputError("--initial: unknown key '" + key + "' (expected u, v, r, psi, delta)");
+    }
+  }
+  return x;
+}
+
+}  // namespace
 
 int RunSimulate(const SimulateArgs& args) {
   // Before any work: no output over an input (the database, a rudder table), every folder writable.
@@ -71,6 +112,10 @@ int RunSimulate(const SimulateArgs& args) {
   config.sample = args.sample;
   config.neutral_rudder = args.neutral_rudder;
   config.inputs = ParseInputOptions(args.inputs);
+  if (!args.initial.empty()) {
+    if (args.neutral_rudder) throw InputError("--initial and --neutral-rudder exclude each other");
+    config.initial_state = ParseInitialState(args.initial, args.speed > 0 ? args.speed : loaded.model->design_speed());
+  }
   options.source = loaded.file;
   options.command = CommandLine();
   options.noise = args.noise;
@@ -87,7 +132,7 @@ int RunSimulate(const SimulateArgs& args) {
   std::printf("U0 = %.4f m/s, L = %.2f m, %ld steps (%s), %zu samples -> %s\n", status.approach_speed,
               loaded.model->length(), status.statistics.steps, args.integrator.c_str(), result.run.size(),
               args.out.c_str());
-  if (status.revolutions > 0) std::printf("revolutions: %s\n", result.revolutions.c_str());
+  if (status.revolutions != 0.0) std::printf("revolutions: %s\n", result.revolutions.c_str());
   if (!status.message.empty()) std::printf("note: %s\n", status.message.c_str());
   for (const std::string& n : status.notes) std::printf("note: %s\n", n.c_str());
   std::printf("%s", result.characteristics_text.c_str());

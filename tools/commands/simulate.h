@@ -18,6 +18,7 @@ struct SimulateArgs : ShipArgs, IntegratorArgs, OutputArgs {
   double duration = 0.0;
   double sample = 1.0;
   bool neutral_rudder = false;
+  std::string initial;     // "u=0,v=0.1,r=0": start from this state (m/s, deg/s) instead of the approach
   std::string noise;       // "x=1,y=1,psi=0.1,u=0.02,v=0.02,r=0.01,delta=0.1": synthetic trial
   unsigned seed = 1;
   InputArgs inputs;

@@ -4,7 +4,7 @@
      coefficients wind_cx = 0.70, wind_cy = 0.85, wind_cn = 0.08 (docs/environment.md). Not a real ship. -->
 <shipfit_database version="1">
   <ship id="kvlcc2-7m-sea-truth" name="SYNTHETIC: KVLCC2 7 m model with windage, the truth behind trials/kvlcc2-sea">
-    <source>L, B, d, volume, x_G, D_P, H_R, A_R: Yasukawa &amp; Yoshimura 2015 via shared/data/kvlcc2_mmg_yasukawa2015.csv; U0 = 1.179 m/s (Fn 0.142), rudder rate 15.68 deg/s without servo lag, 35 deg limit: SIMMAN 2008 free-running tests (MARIN); k_zz = 0.25 L as in the MMG implementations</source>
+    <source>L, B, d, volume, x_G, D_P, H_R, A_R: Yasukawa &amp; Yoshimura 2015; U0 = 1.179 m/s (Fn 0.142), rudder rate 15.68 deg/s without servo lag, 35 deg limit: SIMMAN 2008 free-running tests (MARIN); k_zz = 0.25 L as in the MMG implementations</source>
     <particulars>
       <particular name="L" value="7.00" unit="m"/>
       <particular name="B" value="1.27" unit="m"/>
@@ -25,7 +25,7 @@
       <particular name="A_L" value="2.30" unit="m^2"/>
     </particulars>
     <coefficient_set name="yasukawa2015" model="mmg">
-      <citation>Yasukawa &amp; Yoshimura 2015, J. Mar. Sci. Technol. 20:37-52, doi 10.1007/s00773-014-0293-y (via shared/data/kvlcc2_mmg_yasukawa2015.csv)</citation>
+      <citation>Yasukawa &amp; Yoshimura 2015, J. Mar. Sci. Technol. 20:37-52, doi 10.1007/s00773-014-0293-y</citation>
       <coefficient name="R0" value="0.022" provenance="published" source="Yasukawa &amp; Yoshimura 2015"/>
       <coefficient name="Xvv" value="-0.040" provenance="published" source="Yasukawa &amp; Yoshimura 2015"/>
       <coefficient name="Xvr" value="0.002" provenance="published" source="Yasukawa &amp; Yoshimura 2015"/>

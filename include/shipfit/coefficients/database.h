@@ -38,14 +38,15 @@ constexpr std::size_t kMaxDatabaseBytes = std::size_t{64} << 20;  // 64 MiB
 constexpr double kMaxShipLength = 1000.0;   // [m], L
 constexpr double kMaxDesignSpeed = 100.0;   // [m/s], U0
 
-enum class ModelKind { kLinear, kNonlinear, kMmg };  // linear/nonlinear: the Abkowitz family
+enum class ModelKind { kLinear, kNonlinear, kMmg, kMmgHarbour };  // linear/nonlinear: the Abkowitz family
 enum class SpeedNormalisation { kInstantaneous, kApproach };
 enum class RigidBodyTerms { kFolded, kExplicit };
 enum class RudderSign { kStarboard, kPort };  // which rudder deflection the published data calls positive
 enum class Provenance { kPublished, kEstimated, kFitted };
 
 constexpr EnumEntry<ModelKind> kModelKindTable[] = {
-    {ModelKind::kLinear, "linear"}, {ModelKind::kNonlinear, "nonlinear"}, {ModelKind::kMmg, "mmg"}};
+    {ModelKind::kLinear, "linear"}, {ModelKind::kNonlinear, "nonlinear"}, {ModelKind::kMmg, "mmg"},
+    {ModelKind::kMmgHarbour, "mmg-harbour"}};
 constexpr EnumEntry<SpeedNormalisation> kSpeedNormalisationTable[] = {
     {SpeedNormalisation::kInstantaneous, "instantaneous"}, {SpeedNormalisation::kApproach, "approach"}};
 constexpr EnumEntry<RigidBodyTerms> kRigidBodyTermsTable[] = {{RigidBodyTerms::kFolded, "folded"},

@@ -1,4 +1,4 @@
-// One table per enum (docs/style.md §2.4): a constexpr array of {value, name} drives ToString,
+// One table per enum: a constexpr array of {value, name} drives ToString,
 // FromString and Names, for the command line, the XML reader and the reports alike.
 //
 //   enum class Side { kStarboard, kPort };

@@ -1,4 +1,4 @@
-// Three error channels (docs/style.md §9):
+// Three error channels (docs/architecture.md):
 //  - SHIPFIT_CHECK(cond): a broken internal invariant; aborts with file and line.
 //  - shipfit::InputError: bad user input (XML, CSV, command line); the message names the file,
 //    line or element and the offending value. Commands turn it into a one-line message and a

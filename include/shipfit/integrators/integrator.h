@@ -1,4 +1,4 @@
-// Explicit Runge-Kutta integration, one driver fed by the tableaus of tableau.h (docs/style.md §7):
+// Explicit Runge-Kutta integration, one driver fed by the tableaus of tableau.h (one table per scheme):
 // fixed-step RK4, adaptive Cash-Karp 4(5) and Dormand-Prince 5(4). It is the one stepper of
 // simulation (double, adaptive) and identification (ceres::Jet, fixed-step RK4 with a step set
 // per sample interval by set_step()).

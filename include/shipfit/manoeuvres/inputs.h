@@ -49,7 +49,8 @@ struct InputSchedule {
 
   void SetSelfPropelled() { self_propelled = true; }
   // The constants of the command-line options and the Python keywords, with their checks; `option`
-  // names the option in errors. @throws InputError out of range: n in (0, 1000] rps, speeds in
+  // names the option in errors. @throws InputError out of range: n in [-1000, 1000] rps (the model
+  // says in Prepare() which signs it takes), speeds in
   // [0, 200] m/s, directions within +-3600 deg.
   void SetRevolutions(const std::string& text, const std::string& option);  // "N" [rps] or "self-propelled"
   void SetRevolutions(double n, const std::string& option);
@@ -65,7 +66,8 @@ struct InputSchedule {
 
   // Checks the schedule against the model and fixes the self-propulsion revolutions at
   // `approach_speed`: @throws InputError naming the input a model needs and nobody gives
-  // (revolutions of a propelled model), n <= 0, or no self-propulsion point. Channels the model
+  // (revolutions of a propelled model), revolutions the model cannot take (Model::RevolutionsProblem),
+  // or no self-propulsion point. Channels the model
   // does not use are reported once in *notes.
   void Prepare(const Model& model, double approach_speed, std::vector<std::string>* notes);
 

@@ -64,6 +64,11 @@ struct SimulationConfig {
   // right-hand-side evaluation and sample, on the thread that runs Simulate(); the neutral rudder
   // offset is not added (it returns the absolute angle). An exception it throws ends Simulate().
   std::function<double(double t, const ModelState<double>& x)> rudder_command;
+  // A rudder table (rudder:FILE) holds the ACTUAL rudder angle of a record being replayed: the rudder
+  // follows it exactly (linear between its samples, clipped to the rudder limit), without the servo's
+  // lag and rate limit. Used by prediction when a recorded actual angle moves faster than the ship's
+  // servo could (a model-scale record, a simulator's input table; docs/prediction.md).
+  bool rudder_as_recorded = false;
   bool IsValid(std::string* why) const;
 };
 

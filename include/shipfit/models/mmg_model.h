@@ -1,5 +1,5 @@
 // The MMG standard method (Yasukawa & Yoshimura 2015, J. Mar. Sci. Technol. 20:37-52) as the
-// contract ../shared/docs/mmg.md and docs/mmg.md state it: hull + propeller + rudder, midship
+// contract docs/mmg.md states it: hull + propeller + rudder, midship
 // origin, forces by 1/2 rho L d U^2, moments by 1/2 rho L^2 d U^2; the family of `mmg` sets
 // (src/models/mmg/).
 //
@@ -9,7 +9,7 @@
 //
 // Every coefficient of the set (hull monomials, R0, added masses, propeller and rudder
 // parameters, wind coefficients) is an entry of p and can be fitted by name. The revolutions are
-// an input (InputSample::n > 0 required).
+// an input (InputSample::n >= 0: ahead or at rest; astern revolutions need the mmg-harbour family).
 #ifndef SHIPFIT_MODELS_MMG_MODEL_H_
 #define SHIPFIT_MODELS_MMG_MODEL_H_
 
@@ -29,6 +29,8 @@ class MmgModel : public ModelFamily<MmgModel> {
   static MmgModel Build(const Ship& ship, const CoefficientSet& set, const ModelOptions& options);
 
   bool NeedsRevolutions() const override { return true; }
+  // n >= 0: the standard method is an ahead-running model; astern revolutions need mmg-harbour.
+  std::string RevolutionsProblem(double n) const override;
   double draught() const { return draught_; }
   double mass() const { return mass_; }  // [kg]
 
@@ -107,13 +109,23 @@ void MmgModel::AccelerationsT(const Coefficients<T>& c, const T& u_ground, const
     one_minus_wp = T(1.0) - c[idx_.wp0] * exp(-4.0 * beta_p * beta_p);
   }
   const T u_p = u * one_minus_wp;
-  const T jp = u_p / (n * dp_);
-  const T kt = c[idx_.k0] + c[idx_.k1] * jp + c[idx_.k2] * jp * jp;
-  force_x += (T(1.0) - c[idx_.tp]) * (rho_ * n * n * dp_ * dp_ * dp_ * dp_) * kt;
+  // X_P = (1 - t_P) rho n^2 D_P^4 K_T(J), J = u_P / (n D_P); at n = 0 its limit n^2 K_T -> k2 u_P^2 / D_P^2
+  // (a propeller at rest is a finite drag). The expressions for n != 0 are those of the propelled model.
+  T slip_term;  // 8 K_T n^2 D_P^2 / pi of the rudder inflow below
+  if (n != 0.0) {
+    const T jp = u_p / (n * dp_);
+    const T kt = c[idx_.k0] + c[idx_.k1] * jp + c[idx_.k2] * jp * jp;
+    force_x += (T(1.0) - c[idx_.tp]) * (rho_ * n * n * dp_ * dp_ * dp_ * dp_) * kt;
+    slip_term = (8.0 / M_PI) * kt * (n * n * dp_ * dp_);
+  } else {
+    const T n2kt = c[idx_.k2] * u_p * u_p / (dp_ * dp_);
+    force_x += (T(1.0) - c[idx_.tp]) * (rho_ * dp_ * dp_ * dp_ * dp_) * n2kt;
+    slip_term = (8.0 / M_PI) * n2kt * (dp_ * dp_);
+  }
 
   // Rudder. u_R = epsilon u_P sqrt(eta {1 + kappa (sqrt(1 + 8 K_T / (pi J^2)) - 1)}^2 + 1 - eta), written
   // with u_P sqrt(1 + 8 K_T / (pi J^2)) = sqrt(u_P^2 + 8 K_T n^2 D_P^2 / pi), which stays finite at J -> 0.
-  T slip2 = u_p * u_p + (8.0 / M_PI) * kt * (n * n * dp_ * dp_);
+  T slip2 = u_p * u_p + slip_term;
   if (slip2 < T(0.0)) slip2 = T(0.0);
   const T slipstream = u_p + c[idx_.kappa] * (sqrt(slip2) - u_p);
   T ur2 = eta_ * slipstream * slipstream + (1.0 - eta_) * u_p * u_p;

@@ -64,7 +64,7 @@ struct Coefficients {
 
 // The inputs besides the rudder at one instant, SI (docs/environment.md).
 struct InputSample {
-  double n = 0.0;              // propeller revolutions [1/s], > 0 ahead; 0 = not given
+  double n = 0.0;              // propeller revolutions [1/s], > 0 ahead, < 0 astern, 0 stopped (or not given)
   double wind_speed = 0.0;     // true wind speed over ground [m/s]
   double wind_from = 0.0;      // direction the true wind comes from, clockwise from north [rad]
   double current_speed = 0.0;  // [m/s]
@@ -83,7 +83,7 @@ struct ModelOutputs {
 // The one set of divergence limits of simulation, identification and prediction: a state beyond
 // them is not a manoeuvre but a numerical or physical breakdown of the model.
 struct DivergenceLimits {
-  double min_surge_fraction = 0.01;  // u > 0.01 U_ref
+  double min_surge_fraction = 0.01;  // u > 0.01 U_ref (-infinity: any surge speed, the harbour family)
   double max_sway_fraction = 3.0;    // |v| < 3 U_ref
   double max_yaw_prime = 20.0;       // |r| L / U_ref < 20
   // Why the state (u, v, r) is not acceptable, or "" when it is.
@@ -127,6 +127,9 @@ class Model {
   // The reference (approach) speed of the expansion at revolutions n: Abkowitz sets use U0, or
   // U0 n / n0 when the ship states n0; families that need no reference speed return U0.
   virtual double ReferenceSpeed(double n) const;
+  // Why the model cannot take the revolutions n [1/s] ("" when it can): the Abkowitz family takes
+  // n > 0 only, the MMG standard method n >= 0, the harbour family any finite n.
+  virtual std::string RevolutionsProblem(double n) const;
   ModelState<double> ApproachState(double speed) const;
 
   // Accelerations du/dt, dv/dt [m/s^2], dr/dt [rad/s^2] at body velocities over ground (u, v, r),

@@ -28,6 +28,10 @@ namespace shipfit {
 enum class ClosedLoop { kAuto, kOff };
 constexpr EnumEntry<ClosedLoop> kClosedLoopTable[] = {{ClosedLoop::kAuto, "auto"}, {ClosedLoop::kOff, "off"}};
 
+enum class RudderReplay { kAuto, kServo, kRecord };
+constexpr EnumEntry<RudderReplay> kRudderReplayTable[] = {
+    {RudderReplay::kAuto, "auto"}, {RudderReplay::kServo, "servo"}, {RudderReplay::kRecord, "record"}};
+
 struct PredictionOptions {
   // The initial state is estimated over the samples in [t0, t0 + initial_window] [s].
   double initial_window = 1.0;
@@ -41,6 +45,11 @@ struct PredictionOptions {
   // Replaying a recorded actual rudder angle (no delta_c_deg column): command delta + T_R d(delta)/dt,
   // the inverse of the servo's first-order lag, so the simulated rudder follows the record.
   bool rudder_lead = true;
+  // A recorded actual angle (delta_deg) faster than the ship's servo (over one sample more than 1 deg
+  // at more than twice rudder_rate_max_degps: a model-scale record, a simulator's input table) cannot come
+  // out of the servo: auto replays it as the rudder itself (SimulationConfig::rudder_as_recorded);
+  // record always does, servo never does (the command with the lead above).
+  RudderReplay rudder_replay = RudderReplay::kAuto;
   // The envelope of a trial's own record (divergence): speed <= speed_factor x the largest
   // measured, |r| <= yaw_rate_factor x the largest measured (at least r' = 0.1 at that speed),
   // heading change from the start <= the largest measured + spin_margin_deg.

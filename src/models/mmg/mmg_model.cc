@@ -6,6 +6,15 @@
 
 namespace shipfit {
 
+std::string MmgModel::RevolutionsProblem(double n) const {
+  if (!std::isfinite(n)) return "propeller revolutions must be finite";
+  if (n < 0) {
+    return "the MMG standard method (model=\"mmg\") covers a propeller turning ahead or at rest (n >= 0); astern "
+           "revolutions need the four-quadrant family model=\"mmg-harbour\" (docs/harbour.md)";
+  }
+  return "";
+}
+
 MmgModel MmgModel::Build(const Ship& ship, const CoefficientSet& set, const ModelOptions& options) {
   MmgModel model;
   const std::string where = Context(ship, set);
