@@ -7,10 +7,11 @@
 //   BM_Kvlcc2Turn35:  120 s 35 deg turn of the KVLCC2 7 m MMG model, self-propelled (n = 11.85
 //                     rps), Dormand-Prince rtol 1e-6, no file output; compared with the same
 //                     equations under scipy solve_ivp RK45 rtol 1e-6 (bench/kvlcc2_scipy.py).
-//   BM_EssoTurn35, BM_EssoCrashStop: the harbour family's Esso Osaka 3 m model (docs/harbour.md), 120 s:
-//                     a 35 deg turn at n = 8 rps and a crash stop (n = 8 -> -8 rps at once, rudder
-//                     amidships) from U0, Dormand-Prince rtol 1e-6, no file output; compared with the
-//                     same equations under scipy solve_ivp RK45 rtol 1e-6 (bench/esso_osaka_scipy.py time).
+//   BM_EssoTurn35, BM_EssoCrashStop: the harbour family's Esso Osaka 3 m model (docs/harbour.md), 120 s
+//                     from the steady approach at 8 rps: rudder 35 deg at n = 8 rps, and n = -8 rps with
+//                     the rudder amidships, both inputs from t = 0 (as the peer runs them), Dormand-Prince
+//                     rtol 1e-6, no file output; compared with the same equations and inputs under scipy
+//                     solve_ivp RK45 rtol 1e-6 (bench/esso_osaka_scipy.py time).
 //   BM_FitSeaTrials:  the README's sea-trial fit, five runs of trials/kvlcc2-sea (10 Hz, wind).
 //   BM_Uncertainty10kTurns: Monte Carlo of 10 000 Mariner turning circles (turn:35 until complete,
 //                     Dormand-Prince rtol 1e-6, sigma 5 % on every coefficient, 2 threads), with
@@ -22,6 +23,7 @@
 #include "shipfit/models/abkowitz_model.h"
 #include "shipfit/coefficients/database.h"
 #include "shipfit/manoeuvres/simulate.h"
+#include <cmath>
 #ifdef SHIPFIT_HAVE_identification
 #include "shipfit/identification/identify.h"
 #endif
@@ -80,17 +82,29 @@ void BM_MarinerTurn35Run(benchmark::State& state) {
 BENCHMARK(BM_MarinerTurn35Run)->Unit(benchmark::kMicrosecond);
 #endif
 
-void EssoRun(benchmark::State& state, const char* manoeuvre) {
+// The runs of bench/esso_osaka_scipy.py time, the same equations and inputs: 120 s from the steady approach at
+// n = 8 rps with the rudder at 35 deg from t = 0 (the input, no servo: a rudder table taken as recorded), or
+// with the propeller at -8 rps from t = 0 and the rudder amidships.
+void EssoRun(benchmark::State& state, double rudder_deg, double n) {
   const Database db = ReadDatabase(std::string(SHIPFIT_SOURCE_DIR) + "/coefficients/esso-osaka.xml");
   const Ship& ship = db.FindShip("esso-osaka-3m");
   const std::shared_ptr<const Model> model = BuildModel(ship, ship.FindSet(""), ModelOptions());
-  const ManoeuvreSpec spec = ManoeuvreSpec::Parse(manoeuvre);
+  ManoeuvreSpec spec;
+  spec.type = ManoeuvreType::kRudderTable;
+  spec.text = "rudder:(constant)";
+  spec.table_t = {0.0, 120.0};
+  spec.table_delta_deg = {rudder_deg, rudder_deg};
   SimulationConfig config;
   config.integrator.type = IntegratorType::kDormandPrince;
   config.integrator.tolerance = 1e-6;
   config.duration = 120.0;
   config.store = false;
-  config.inputs.n = InputChannel::Constant(8.0);
+  config.rudder_as_recorded = true;
+  config.inputs.n = InputChannel::Constant(n);
+  ModelState<double> x0 = ModelState<double>::Zero();
+  x0[kU] = 0.3163326254;  // the steady approach at 8 rps
+  x0[kDelta] = rudder_deg * M_PI / 180.0;
+  config.initial_state = x0;
   long steps = 0;
   for (auto _ : state) {
     const SimulationStatus status = Simulate(*model, spec, config, nullptr);
@@ -99,8 +113,8 @@ void EssoRun(benchmark::State& state, const char* manoeuvre) {
   }
   state.counters["steps"] = static_cast<double>(steps);
 }
-void BM_EssoTurn35(benchmark::State& state) { EssoRun(state, "turn:35"); }
-void BM_EssoCrashStop(benchmark::State& state) { EssoRun(state, "stop:-8/0"); }
+void BM_EssoTurn35(benchmark::State& state) { EssoRun(state, 35.0, 8.0); }
+void BM_EssoCrashStop(benchmark::State& state) { EssoRun(state, 0.0, -8.0); }
 BENCHMARK(BM_EssoTurn35)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EssoCrashStop)->Unit(benchmark::kMicrosecond);
 

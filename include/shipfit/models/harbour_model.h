@@ -12,9 +12,8 @@
 //
 // Frames and state as every family: u, v of the midship point (x forward, y to starboard), r > 0 to
 // starboard, psi clockwise from north; u may have any sign. Every coefficient is an entry of p and
-// can be fitted by name; the cross-flow integrals are exact (piecewise two-point Gauss-Legendre on
-// each side of the zero of the local cross-flow velocity: the integrands are polynomials of degree
-// 2 and 3 there), so the fit differentiates the model exactly.
+// can be fitted by name; the cross-flow integrals are exact (closed form, CrossFlowIntegrals), so the
+// fit differentiates the model exactly.
 #ifndef SHIPFIT_MODELS_HARBOUR_MODEL_H_
 #define SHIPFIT_MODELS_HARBOUR_MODEL_H_
 
@@ -28,33 +27,31 @@ namespace shipfit {
 
 // The cross-flow integrals of docs/harbour.md §3 over xi in [-L/2, L/2], w = v + a xi:
 //   I_Y = int w |w| dxi,  I_N = int w |w| xi dxi.
-// Exact: split at the zero of w, two-point Gauss-Legendre on each piece (exact for cubics).
+// Exact, in closed form: when w keeps its sign over the hull (|a| L/2 <= |v|) the integrands are
+// polynomials, I_Y = sign(v) (v^2 L + a^2 L^3 / 12), I_N = sign(v) v a L^3 / 6; when w changes sign
+// (then |a| > 2 |v| / L, no cancellation) with F(s) = s^2 |s| / 3, G(s) = s^3 |s| / 4, s+- = v +- a L/2:
+// I_Y = (F(s+) - F(s-)) / a, I_N = (G(s+) - G(s-) - v (F(s+) - F(s-))) / a^2.
 template <typename T>
 void CrossFlowIntegrals(const T& v, const T& a_y, const T& a_n, double length, T* i_y, T* i_n) {
   using std::abs;
-  const double half = 0.5 * length;
-  const double g = 0.5773502691896257645;  // 1/sqrt(3)
-  // Integral of f over [lo, hi] where w keeps one sign.
-  auto piece = [&](const T& a, const T& lo, const T& hi, bool moment) {
-    const T mid = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
-    T sum(0.0);
-    for (double s : {-g, g}) {
-      const T xi = mid + s * h;
-      const T w = v + a * xi;
-      sum += moment ? T(w * abs(w) * xi) : T(w * abs(w));
-    }
-    return h * sum;
-  };
-  auto integral = [&](const T& a, bool moment) {
-    // The zero of w = v + a xi inside (-L/2, L/2) splits the interval.
-    if (abs(a) * half > abs(v)) {
-      const T xi0 = -v / a;
-      return piece(a, T(-half), xi0, moment) + piece(a, xi0, T(half), moment);
-    }
-    return piece(a, T(-half), T(half), moment);
-  };
-  *i_y = integral(a_y, false);
-  *i_n = integral(a_n, true);
+  const double half = 0.5 * length, l3 = length * length * length;
+  const T abs_v = abs(v);
+  if (abs(a_y) * half <= abs_v) {
+    const T sign = v >= T(0.0) ? T(1.0) : T(-1.0);
+    *i_y = sign * (v * v * length + a_y * a_y * (l3 / 12.0));
+  } else {
+    const T sp = v + a_y * half, sm = v - a_y * half;
+    *i_y = (sp * sp * abs(sp) - sm * sm * abs(sm)) / (3.0 * a_y);
+  }
+  if (abs(a_n) * half <= abs_v) {
+    const T sign = v >= T(0.0) ? T(1.0) : T(-1.0);
+    *i_n = sign * (v * a_n * (l3 / 6.0));
+  } else {
+    const T sp = v + a_n * half, sm = v - a_n * half;
+    const T f = (sp * sp * abs(sp) - sm * sm * abs(sm)) / 3.0;
+    const T g = (sp * sp * sp * abs(sp) - sm * sm * sm * abs(sm)) / 4.0;
+    *i_n = (g - v * f) / (a_n * a_n);
+  }
 }
 
 class HarbourModel : public ModelFamily<HarbourModel> {
@@ -140,9 +137,9 @@ void HarbourModel::AccelerationsT(const Coefficients<T>& c, const T& u_ground, c
   const T big_u2 = u * u + v * v;
   const bool at_rest = !(big_u2 >= T(1e-10));
   const T big_u = at_rest ? T(1e-7) : sqrt(big_u2);
-  const T beta_hat = at_rest ? T(0.0) : atan2(v, u);  // course angle from the bow, + when moving to starboard
-  const T vp = at_rest ? T(1e-7) : v / big_u;
-  const T rp = at_rest ? T(1e-7) : r * L / big_u;
+  const T inv_u = T(1.0) / big_u;
+  const T vp = at_rest ? T(1e-7) : T(v * inv_u);
+  const T rp = at_rest ? T(1e-7) : T(r * L * inv_u);
 
   // Hull (§3).
   T hull[3];
@@ -236,16 +233,22 @@ void HarbourModel::AccelerationsT(const Coefficients<T>& c, const T& u_ground, c
   // Wind (§6): Fujiwara's series, evaluated whenever the set has them (also in calm air, the ship
   // feels the air of its own motion); the relative wind from the velocity over ground.
   if (fujiwara_) {
-    const double wx = -in.wind_speed * std::cos(in.wind_from);
-    const double wy = -in.wind_speed * std::sin(in.wind_from);
-    const T cp = cos(psi), sp = sin(psi);
-    const T ua = cp * wx + sp * wy - u_ground;
-    const T va = -sp * wx + cp * wy - v_ground;
+    // The air's velocity relative to the ship in body axes: the true wind turned into the body frame
+    // (no rotation needed in calm air) less the velocity over ground.
+    T ua = -u_ground, va = -v_ground;
+    if (in.wind_speed != 0.0) {
+      const double wx = -in.wind_speed * std::cos(in.wind_from);
+      const double wy = -in.wind_speed * std::sin(in.wind_from);
+      const T cp = cos(psi), sp = sin(psi);
+      ua += cp * wx + sp * wy;
+      va += -sp * wx + cp * wy;
+    }
     const T ua2 = ua * ua + va * va;
     if (ua2 > T(1e-18)) {
       const T big_ua = sqrt(ua2);
       // gamma_A = atan2(-v_A, -u_A): cos and sin from the components, multiple angles by Chebyshev.
-      const T cg = -ua / big_ua, sg = -va / big_ua;
+      const T inv_ua = T(-1.0) / big_ua;
+      const T cg = ua * inv_ua, sg = va * inv_ua;
       const T c2 = cg * cg, s2 = sg * sg;
       const T cos3 = cg * (4.0 * c2 - 3.0), sin3 = sg * (3.0 - 4.0 * s2);
       const T cos5 = cg * (16.0 * c2 * c2 - 20.0 * c2 + 5.0), sin5 = sg * (16.0 * s2 * s2 - 20.0 * s2 + 5.0);
@@ -269,7 +272,7 @@ void HarbourModel::AccelerationsT(const Coefficients<T>& c, const T& u_ground, c
   }
   if (outputs != nullptr) {
     outputs->speed = at_rest ? T(0.0) : big_u;
-    outputs->drift = at_rest ? T(0.0) : T(-beta_hat);  // shipfit's beta = atan2(-v, u)
+    outputs->drift = at_rest ? T(0.0) : T(atan2(-v, u));  // shipfit's beta (minus the course angle beta_hat)
     const T vr_geo = v + x_rudder_ * r;
     outputs->drift_rudder = (abs(u) + abs(vr_geo) > T(0.0)) ? T(atan2(-vr_geo, u)) : T(0.0);
     outputs->effective_rudder = (abs(u_r) + abs(v_r) > T(0.0)) ? T(delta - atan2(v_r, u_r)) : delta;
@@ -286,10 +289,10 @@ void HarbourModel::AccelerationsT(const Coefficients<T>& c, const T& u_ground, c
   const T rhs_x = force_x + a22 * v * r + mxg * r * r;
   const T rhs_y = force_y - a11 * u * r;
   const T rhs_n = moment_n - mxg * u * r;
-  const T det = a22 * a33 - mxg * mxg;
+  const T inv_det = T(1.0) / (a22 * a33 - mxg * mxg);
   accel[0] = rhs_x / a11;
-  accel[1] = (a33 * rhs_y - mxg * rhs_n) / det;
-  accel[2] = (a22 * rhs_n - mxg * rhs_y) / det;
+  accel[1] = (a33 * rhs_y - mxg * rhs_n) * inv_det;
+  accel[2] = (a22 * rhs_n - mxg * rhs_y) * inv_det;
   if (current) {
     accel[0] += vc * r;
     accel[1] -= uc * r;
