@@ -32,6 +32,19 @@ std::string Model::Context(const Ship& ship, const CoefficientSet& set) {
   return "ship '" + ship.id + "', set '" + set.name + "'";
 }
 
+double Model::RequirePositive(const Ship& ship, const std::string& where, const char* name, const char* what) {
+  const auto value = ship.Get(name);
+  if (!value) throw InputError(where + ": missing particular " + name + " (" + what + ")");
+  if (!(*value > 0)) throw InputError(where + ": particular " + std::string(name) + " must be positive");
+  return *value;
+}
+
+double Model::CentreOfGravity(const Ship& ship, double length) {
+  double xg = ship.Get("xG").value_or(0.0);
+  if (auto xg_prime = ship.Get("xG_prime"); xg_prime && !ship.Get("xG")) xg = *xg_prime * length;
+  return xg;
+}
+
 ModelState<double> Model::ApproachState(double speed) const {
   ModelState<double> x = ModelState<double>::Zero();
   x[kU] = speed;

@@ -195,6 +195,10 @@ class Model {
   // vector (names, convention signs). @throws InputError naming ship, set and particular.
   void BuildCommon(const Ship& ship, const CoefficientSet& set, Family family, const ModelOptions& options);
   static std::string Context(const Ship& ship, const CoefficientSet& set);
+  // A particular that must be given and positive. @throws InputError "WHERE: missing particular NAME (WHAT)".
+  static double RequirePositive(const Ship& ship, const std::string& where, const char* name, const char* what);
+  // x_G [m] forward of midship: the particular xG, else xG_prime L, else 0.
+  static double CentreOfGravity(const Ship& ship, double length);
 
   Family family_ = Family::kAbkowitz;
   std::vector<double> parameters_;

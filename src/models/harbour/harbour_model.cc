@@ -19,16 +19,10 @@ HarbourModel HarbourModel::Build(const Ship& ship, const CoefficientSet& set, co
   // Any surge speed, ahead or astern, is a state of this family.
   model.limits_.min_surge_fraction = -std::numeric_limits<double>::infinity();
   const double L = model.length_;
-  auto require = [&](const char* name, const char* what) {
-    const auto value = ship.Get(name);
-    if (!value) throw InputError(where + ": missing particular " + name + " (" + what + ")");
-    if (!(*value > 0)) throw InputError(where + ": particular " + std::string(name) + " must be positive");
-    return *value;
-  };
+  auto require = [&](const char* name, const char* what) { return RequirePositive(ship, where, name, what); };
   model.draught_ = require("T", "draught, m");
   model.mass_ = model.rho_ * require("displacement", "volume displacement, m^3");
-  model.xg_ = ship.Get("xG").value_or(0.0);
-  if (auto xg_prime = ship.Get("xG_prime"); xg_prime && !ship.Get("xG")) model.xg_ = *xg_prime * L;
+  model.xg_ = CentreOfGravity(ship, L);
   model.dp_ = require("D_P", "propeller diameter, m");
   model.pitch_ = model.dp_ * require("P_D", "propeller pitch ratio P/D; P enters Y_P, N_P when n >= 0 and u < 0");
   model.area_rudder_ = require("A_R", "movable rudder area, m^2");

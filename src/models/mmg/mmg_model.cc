@@ -20,16 +20,10 @@ MmgModel MmgModel::Build(const Ship& ship, const CoefficientSet& set, const Mode
   const std::string where = Context(ship, set);
   model.BuildCommon(ship, set, Family::kMmg, options);
   const double L = model.length_;
-  auto require = [&](const char* name, const char* what) {
-    const auto value = ship.Get(name);
-    if (!value) throw InputError(where + ": missing particular " + name + " (" + what + ")");
-    if (!(*value > 0)) throw InputError(where + ": particular " + std::string(name) + " must be positive");
-    return *value;
-  };
+  auto require = [&](const char* name, const char* what) { return RequirePositive(ship, where, name, what); };
   model.draught_ = require("T", "draught, m");
   model.mass_ = model.rho_ * require("displacement", "volume displacement, m^3");
-  model.xg_ = ship.Get("xG").value_or(0.0);
-  if (auto xg_prime = ship.Get("xG_prime"); xg_prime && !ship.Get("xG")) model.xg_ = *xg_prime * L;
+  model.xg_ = CentreOfGravity(ship, L);
   const double kzz = ship.Get("k_zz").value_or(0.25 * L);
   if (!(kzz > 0)) throw InputError(where + ": particular k_zz must be positive");
   model.izg_ = model.mass_ * kzz * kzz;
