@@ -867,6 +867,7 @@ PYBIND11_MODULE(_shipfit, m) {
       .def_readwrite("free", &FitSetupOptions::free)
       .def_readwrite("fixed", &FitSetupOptions::fixed)
       .def_readwrite("bounds", &FitSetupOptions::bounds)
+      .def_readwrite("default_bounds", &FitSetupOptions::default_bounds)
       .def_readwrite("prior_sigma", &FitSetupOptions::prior_sigma)
       .def_readwrite("priors", &FitSetupOptions::priors)
       .def_readwrite("loss", &FitSetupOptions::loss)

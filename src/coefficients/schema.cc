@@ -1,6 +1,7 @@
 #include "shipfit/coefficients/schema.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "shipfit/coefficients/database.h"
 #include "shipfit/coefficients/term.h"
@@ -163,6 +164,105 @@ const NamedCoefficientInfo* FindNamedCoefficient(Family f, const std::string& na
     if (name == i.name) return &i;
   }
   return nullptr;
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct RangeRow {
+  const char* name;
+  PhysicalRange range;
+};
+
+// The ranges every hull model shares, and those of each family's named coefficients.
+constexpr const char* kDamping = "hydrodynamic damping: a drifting or turning hull is resisted (negative)";
+constexpr const char* kAddedMass = "an added mass or inertia is positive";
+constexpr const char* kFraction = "a fraction of the flow or the force, in [0, 1)";
+const std::vector<RangeRow>& RangeTable(Family f) {
+  static const std::vector<RangeRow> abkowitz = {
+      {"Yv", {-kInf, 0.0, kDamping}},
+      {"Nr", {-kInf, 0.0, kDamping}},
+      {"Xu", {-kInf, 0.0, "the surge derivative resists a speed increase (negative)"}},
+      {"Xudot", {-kInf, 0.0, "an acceleration derivative is minus an added mass (negative)"}},
+      {"Yvdot", {-kInf, 0.0, "an acceleration derivative is minus an added mass (negative)"}},
+      {"Nrdot", {-kInf, 0.0, "an acceleration derivative is minus an added inertia (negative)"}},
+  };
+  static const std::vector<RangeRow> mmg = {
+      {"Yv", {-kInf, 0.0, kDamping}},
+      {"Nr", {-kInf, 0.0, kDamping}},
+      {"R0", {0.0, kInf, "the straight-running resistance is positive"}},
+      {"mx", {0.0, kInf, kAddedMass}},
+      {"my", {0.0, kInf, kAddedMass}},
+      {"Jz", {0.0, kInf, kAddedMass}},
+      {"tP", {0.0, 1.0, kFraction}},
+      {"wP0", {0.0, 1.0, kFraction}},
+      {"tR", {0.0, 1.0, kFraction}},
+      {"aH", {0.0, 1.0, kFraction}},
+      {"k0", {0.0, kInf, "the open-water thrust at J = 0 is positive"}},
+      {"xP", {-1.0, 0.0, "the propeller lies aft of midship, on the hull: x'_P in [-1, 0]"}},
+      {"xH", {-1.0, 0.0, "the rudder-induced hull force acts aft of midship: x'_H in [-1, 0]"}},
+      {"lR", {-kInf, 0.0, "the effective rudder lever lies aft (negative)"}},
+      {"gammaRneg", {0.0, 1.0, "the hull straightens the flow to the rudder: gamma_R in (0, 1)"}},
+      {"gammaRpos", {0.0, 1.0, "the hull straightens the flow to the rudder: gamma_R in (0, 1)"}},
+      {"epsilon", {0.0, kInf, "a wake ratio is positive"}},
+      {"kappa", {0.0, kInf, "the slipstream correction is positive"}},
+      {"falpha", {0.0, kInf, "the rudder's lift slope is positive"}},
+  };
+  static const std::vector<RangeRow> harbour = {
+      {"mx", {0.0, kInf, kAddedMass}},
+      {"my", {0.0, kInf, kAddedMass}},
+      {"IzJz", {0.0, kInf, "the yaw inertia with its added part is positive"}},
+      {"X0F", {-kInf, 0.0, "the hull resists going ahead (negative)"}},
+      {"X0A", {-kInf, 0.0, "the hull resists going astern (negative coefficient of u U)"}},
+      {"Yv", {-kInf, 0.0, kDamping}},
+      {"Nr", {-kInf, 0.0, kDamping}},
+      {"CD", {0.0, kInf, "a drag coefficient is positive"}},
+      {"CrY", {0.0, kInf, "the yaw part of the cross-flow velocity has the sign of r x"}},
+      {"CrN", {0.0, kInf, "the yaw part of the cross-flow velocity has the sign of r x"}},
+      {"k0", {0.0, kInf, "the open-water thrust at J = 0 is positive"}},
+      {"tP", {0.0, 1.0, kFraction}},
+      {"wP0", {0.0, 1.0, kFraction}},
+      {"tR", {0.0, 1.0, kFraction}},
+      {"aH", {0.0, 1.0, kFraction}},
+      {"xH", {-1.0, 0.0, "the rudder-induced hull force acts aft of midship: x_H / L in [-1, 0]"}},
+      {"lR", {-kInf, 0.0, "the effective rudder lever lies aft (negative)"}},
+      {"kx", {0.0, kInf, "the slipstream accelerates the rudder inflow (positive)"}},
+      {"kx_rev", {0.0, kInf, "the reversed slipstream factor is positive"}},
+      {"epsilon", {0.0, kInf, "a wake ratio is positive"}},
+      {"gammaN", {0.0, 1.0, "the hull straightens the flow to the rudder: gamma in (0, 1)"}},
+      {"gammaP", {0.0, 1.0, "the hull straightens the flow to the rudder: gamma in (0, 1)"}},
+  };
+  switch (f) {
+    case Family::kAbkowitz: return abkowitz;
+    case Family::kMmg: return mmg;
+    case Family::kMmgHarbour: return harbour;
+  }
+  return abkowitz;
+}
+
+}  // namespace
+
+std::optional<PhysicalRange> PhysicalRangeOf(Family f, const std::string& name) {
+  // An Abkowitz term by its canonical name (Yvdot is Yvd, Nrv is Nvr).
+  std::string key = name;
+  if (TraitsOf(f).abkowitz_terms) {
+    Term term;
+    std::string why;
+    if (!ParseTermName(name, &term, &why)) return std::nullopt;
+    key = CanonicalTermName(term);
+  }
+  for (const RangeRow& row : RangeTable(f)) {
+    std::string row_key = row.name;
+    if (TraitsOf(f).abkowitz_terms) {
+      Term term;
+      std::string why;
+      ParseTermName(row.name, &term, &why);
+      row_key = CanonicalTermName(term);
+    }
+    if (key == row_key) return row.range;
+  }
+  return std::nullopt;
 }
 
 bool ParseMmgHullName(const std::string& name, int* equation, int* pv, int* pr) {

@@ -304,8 +304,9 @@ void AddCoefficients(const FitData& data, double* theta, ceres::Problem* problem
     const std::string& name = data.config->free[jj];
     auto it = data.config->bounds.find(name);
     if (it != data.config->bounds.end()) {
-      problem->SetParameterLowerBound(theta, j, it->second.first / free.scale[jj]);
-      problem->SetParameterUpperBound(theta, j, it->second.second / free.scale[jj]);
+      // A one-sided range (Yv <= 0) bounds one side only.
+      if (std::isfinite(it->second.first)) problem->SetParameterLowerBound(theta, j, it->second.first / free.scale[jj]);
+      if (std::isfinite(it->second.second)) problem->SetParameterUpperBound(theta, j, it->second.second / free.scale[jj]);
     }
     auto pr = data.config->priors.find(name);
     if (pr != data.config->priors.end()) {

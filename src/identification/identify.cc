@@ -231,8 +231,12 @@ void ReportCoefficients(const FitConfig& config, const FreeMap& free, const std:
     e.value = fitted[static_cast<std::size_t>(e.index)];
     auto it = config.bounds.find(e.name);
     if (it != config.bounds.end()) {
-      const double tol = 1e-9 * std::max(1.0, std::abs(e.value));
-      e.at_bound = std::abs(e.value - it->second.first) < tol || std::abs(e.value - it->second.second) < tol;
+      // Within 1e-6 of the bound, relative to the bound or (a bound at 0) to the coefficient's scale.
+      auto near = [&](double bound) {
+        return std::isfinite(bound) &&
+               std::abs(e.value - bound) <= 1e-6 * std::max(std::abs(bound), free.scale[static_cast<std::size_t>(j)]);
+      };
+      e.at_bound = near(it->second.first) || near(it->second.second);
     }
     auto pr = config.priors.find(e.name);
     if (pr != config.priors.end()) e.prior = pr->second;

@@ -25,6 +25,12 @@ bool FiniteAt(const Trajectory& trial, Channel c, std::size_t i) {
   return trial.Has(c) && std::isfinite(trial[c][i]);
 }
 
+// A sample a window may start or end at: weight > 0 and finite position and heading.
+bool ValidSample(const Trajectory& trial, std::size_t i) {
+  return Valid(trial, i) && FiniteAt(trial, Channel::kX, i) && FiniteAt(trial, Channel::kY, i) &&
+         FiniteAt(trial, Channel::kPsi, i);
+}
+
 double Median(std::vector<double> v) {
   if (v.empty()) return kNaN;
   std::sort(v.begin(), v.end());
@@ -280,7 +286,36 @@ bool PredictionOptions::IsValid(std::string* why) const {
     *why = "the envelope factors must exceed 1 and the spin margin 0 deg";
     return false;
   }
+  for (double h : horizons) {
+    if (!(h > 0) || !(h <= 1e5)) {
+      *why = "a prediction horizon must lie in (0, 1e5] s";
+      return false;
+    }
+  }
   return true;
+}
+
+Json WindowPrediction::ToJson() const {
+  auto num = [](double v) { return std::isfinite(v) ? Json(v) : Json(); };
+  return Json::Object()
+      .Set("trial", file)
+      .Set("start_s", start)
+      .Set("horizon_s", horizon)
+      .Set("end_s", end)
+      .Set("endpoint_error_m", num(endpoint_error_m))
+      .Set("position_rms_m", num(position_rms_m))
+      .Set("diverged", diverged);
+}
+
+Json HorizonSummary::ToJson() const {
+  auto num = [](double v) { return std::isfinite(v) ? Json(v) : Json(); };
+  return Json::Object()
+      .Set("horizon_s", horizon)
+      .Set("windows", windows)
+      .Set("diverged", diverged)
+      .Set("endpoint_mse_m2", num(endpoint_mse_m2))
+      .Set("endpoint_rms_m", num(endpoint_rms_m))
+      .Set("median_position_rms_m", num(median_position_rms_m));
 }
 
 ModelState<double> MeasuredState(const Trajectory& trial, double t0, double window, const std::string& file) {
@@ -452,6 +487,13 @@ Json PredictionSummary::ToJson() const {
   Json j = Json::Object();
   j.Set("trials", list);
   j.Set("summary", s);
+  if (!horizons.empty()) {
+    Json w = Json::Array(), h = Json::Array();
+    for (const WindowPrediction& x : windows) w.Push(x.ToJson());
+    for (const HorizonSummary& x : horizons) h.Push(x.ToJson());
+    j.Set("windows", w);
+    j.Set("horizons", h);
+  }
   return j;
 }
 
@@ -496,6 +538,14 @@ std::string PredictionSummary::Table() const {
                 trials.size(), diverged, num(median_position_rms_m, "%.3f").c_str(),
                 num(median_position_rms_L, "%.3f").c_str(), num(median_heading_rms_deg, "%.2f").c_str());
   out += buf;
+  for (const HorizonSummary& h : horizons) {
+    std::snprintf(buf, sizeof(buf),
+                  "horizon %6.1f s: %4d windows (%d diverged), endpoint RMS %s m (MSE %s m^2), median position "
+                  "RMS %s m\n",
+                  h.horizon, h.windows, h.diverged, num(h.endpoint_rms_m, "%.3f").c_str(),
+                  num(h.endpoint_mse_m2, "%.3f").c_str(), num(h.median_position_rms_m, "%.3f").c_str());
+    out += buf;
+  }
   return out;
 }
 
@@ -744,7 +794,8 @@ void CompareCharacteristics(const Trajectory& trial, const ManoeuvreSpec& spec, 
   }
 }
 
-TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, const PredictionOptions& options) {
+TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, const PredictionOptions& options,
+                           bool characteristics = true) {
   const Trajectory& trial = input.trajectory;
   const std::string& file = input.file;
   TrialPrediction result;
@@ -798,11 +849,121 @@ TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, con
 
   SamplePrediction(model, trial, file, i0, sim.run, closed, rudder.source, spec, t0, t_exec, &result);
   ComparePrediction(trial, i0, length, &result);
-  if (spec) CompareCharacteristics(trial, *spec, t0, t_exec, x0, length, options, file, &result);
+  if (spec && characteristics) CompareCharacteristics(trial, *spec, t0, t_exec, x0, length, options, file, &result);
   return result;
 }
 
 }  // namespace
+
+std::vector<std::pair<std::size_t, std::size_t>> CutWindows(const Trajectory& trial, double horizon) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  const std::size_t n = trial.size();
+  if (n < 2 || !(horizon > 0)) return out;
+  std::vector<double> dt;
+  for (std::size_t i = 1; i < n; ++i) dt.push_back(trial.t[i] - trial.t[i - 1]);
+  const double step = Median(dt), gap = 3.0 * step;
+  const double tol = 1e-9 * std::max(1.0, horizon);
+  std::size_t start = 0;
+  while (start + 1 < n) {
+    // A window starts at a valid sample (its state is measured there).
+    if (!ValidSample(trial, start)) {
+      ++start;
+      continue;
+    }
+    std::size_t end = start;
+    bool broken = false;
+    while (end + 1 < n) {
+      if (trial.t[end + 1] - trial.t[end] > gap) {
+        broken = true;  // a gap in the record ends the stretch: no window crosses it
+        break;
+      }
+      if (trial.t[end + 1] - trial.t[start] > horizon + tol) break;
+      ++end;
+    }
+    // The window's last sample within half a sample of the horizon, and valid (the endpoint is measured).
+    const bool full = trial.t[end] - trial.t[start] >= horizon - 0.5 * step - tol;
+    if (full && ValidSample(trial, end)) {
+      out.push_back({start, end});
+      start = end + 1;
+    } else if (!full && broken) {
+      start = end + 1;  // the rest of this stretch is shorter than the horizon: the next stretch
+    } else if (!full) {
+      break;  // the rest of the record is shorter than the horizon
+    } else {
+      ++start;  // the endpoint is not measured: start at the next valid sample
+    }
+  }
+  return out;
+}
+
+namespace {
+
+Trajectory Slice(const Trajectory& t, std::size_t a, std::size_t b) {
+  Trajectory s;
+  s.t.assign(t.t.begin() + static_cast<long>(a), t.t.begin() + static_cast<long>(b) + 1);
+  for (int c = 0; c < kNumChannels; ++c) {
+    if (!t.data[static_cast<std::size_t>(c)].empty()) {
+      const auto& v = t.data[static_cast<std::size_t>(c)];
+      s.data[static_cast<std::size_t>(c)].assign(v.begin() + static_cast<long>(a), v.begin() + static_cast<long>(b) + 1);
+    }
+  }
+  for (const ExtraColumn& e : t.extra) {
+    s.extra.push_back({e.name, std::vector<double>(e.values.begin() + static_cast<long>(a),
+                                                   e.values.begin() + static_cast<long>(b) + 1)});
+  }
+  if (!t.weight.empty()) {
+    s.weight.assign(t.weight.begin() + static_cast<long>(a), t.weight.begin() + static_cast<long>(b) + 1);
+  }
+  return s;
+}
+
+}  // namespace
+
+void PredictWindows(const Model& model, const std::vector<PredictionTrial>& trials, const PredictionOptions& options,
+                    std::vector<WindowPrediction>* windows, std::vector<HorizonSummary>* horizons) {
+  windows->clear();
+  horizons->clear();
+  PredictionOptions window_options = options;
+  window_options.closed_loop = ClosedLoop::kOff;  // a window replays its record
+  window_options.horizons.clear();
+  for (double h : options.horizons) {
+    HorizonSummary summary;
+    summary.horizon = h;
+    std::vector<double> se, rms;
+    for (const PredictionTrial& trial : trials) {
+      for (const auto& [a, b] : CutWindows(trial.trajectory, h)) {
+        const Trajectory slice = Slice(trial.trajectory, a, b);
+        WindowPrediction w;
+        w.file = trial.file;
+        w.start = slice.t.front();
+        w.end = slice.t.back();
+        w.horizon = h;
+        const TrialPrediction p = PredictOne(model, {trial.file, slice}, window_options, false);
+        w.diverged = p.diverged;
+        if (p.diverged || p.predicted.size() != slice.size()) {
+          w.diverged = true;
+          w.endpoint_error_m = w.position_rms_m = kNaN;
+          ++summary.diverged;
+        } else {
+          const std::size_t k = slice.size() - 1;
+          w.endpoint_error_m = std::hypot(p.predicted[Channel::kX][k] - slice[Channel::kX][k],
+                                          p.predicted[Channel::kY][k] - slice[Channel::kY][k]);
+          w.position_rms_m = p.position_rms_m;
+          se.push_back(w.endpoint_error_m * w.endpoint_error_m);
+          rms.push_back(w.position_rms_m);
+        }
+        ++summary.windows;
+        windows->push_back(w);
+      }
+    }
+    double sum = 0.0;
+    for (double v : se) sum += v;
+    summary.endpoint_mse_m2 = se.empty() ? kNaN : sum / static_cast<double>(se.size());
+    summary.endpoint_rms_m = std::sqrt(summary.endpoint_mse_m2);
+    summary.median_position_rms_m = rms.empty() ? kNaN : Median(rms);
+    horizons->push_back(summary);
+  }
+}
 
 void Predict(const Model& model, const std::vector<PredictionTrial>& trials, const PredictionOptions& options,
              PredictionSummary* summary) {
@@ -830,6 +991,7 @@ void Predict(const Model& model, const std::vector<PredictionTrial>& trials, con
   out.median_position_rms_m = Median(p_m);
   out.median_position_rms_L = Median(p_l);
   out.median_heading_rms_deg = Median(h_deg);
+  if (!options.horizons.empty()) PredictWindows(model, trials, options, &out.windows, &out.horizons);
   *summary = std::move(out);
 }
 

@@ -70,6 +70,41 @@ void AddBounds(const Model& model, const std::vector<std::string>& bounds, FitCo
   }
 }
 
+// The physical range of each free coefficient as its bound (narrowed by a user's --bound).
+void AddPhysicalBounds(const Model& model, const CoefficientSet& set, FitConfig* config) {
+  const Family family = FamilyOf(set.model);
+  for (const std::string& name : config->free) {
+    const std::optional<PhysicalRange> range = PhysicalRangeOf(family, name);
+    if (!range) continue;
+    const int idx = model.IndexOf(name);
+    const double sign = model.ConventionSign(idx);
+    const std::pair<double, double> physical =
+        sign > 0 ? std::make_pair(range->lower, range->upper) : std::make_pair(-range->upper, -range->lower);
+    const double start = model.parameters()[static_cast<std::size_t>(idx)];
+    auto describe = [&]() {
+      return "[" + FormatDouble(range->lower) + ", " + FormatDouble(range->upper) + "] (" + range->reason + ")";
+    };
+    if (start < physical.first || start > physical.second) {
+      throw InputError("--free: '" + name + "' starts at " + FormatDouble(sign * start) +
+                       ", outside its physical range " + describe() +
+                       "; correct the start value, or fit without the physical ranges (--no-default-bounds)");
+    }
+    auto user = config->bounds.find(name);
+    if (user == config->bounds.end()) {
+      config->bounds[name] = physical;
+      config->bound_sources[name] = std::string("physical: ") + range->reason;
+      continue;
+    }
+    const double lo = std::max(user->second.first, physical.first), hi = std::min(user->second.second, physical.second);
+    if (!(lo < hi)) {
+      throw InputError("--bound: the bound of '" + name + "' lies outside its physical range " + describe() +
+                       " (--no-default-bounds drops the physical ranges)");
+    }
+    user->second = {lo, hi};
+    config->bound_sources[name] = "user, within physical";
+  }
+}
+
 void AddPriors(const Model& model, const CoefficientSet& set, const FitSetupOptions& setup, bool missing,
                FitConfig* config) {
   const std::vector<double>& start = model.parameters();
@@ -111,6 +146,44 @@ void AddPriors(const Model& model, const CoefficientSet& set, const FitSetupOpti
   }
 }
 
+// What an estimate at its bound means, in the summary's notes.
+void NoteBounds(const Model& model, const FitConfig& config, IdentificationSummary* summary) {
+  for (const CoefficientEstimate& e : summary->coefficients) {
+    if (!e.at_bound) continue;
+    const auto source = config.bound_sources.find(e.name);
+    const std::string why = source != config.bound_sources.end() ? source->second : "user";
+    const double sign = model.ConventionSign(e.index);
+    summary->notes.push_back(e.name + " ended at its bound (value " + FormatDouble(sign * e.value) + "; " + why +
+                             "): the trials do not determine it within that range, or the model cannot reproduce "
+                             "them (model error); do not trust it: fix it (--fixed), choose the identifiable subset "
+                             "(--free auto) or add trials that excite it");
+  }
+}
+
+// FIT.json: the names at a bound, and every bound with its source (stored convention; null = open).
+void AddBoundsReport(const Model& model, const FitConfig& config, bool default_bounds,
+                     const IdentificationSummary& summary, Json* report) {
+  Json at_bound = Json::Array();
+  for (const CoefficientEstimate& e : summary.coefficients) {
+    if (e.at_bound) at_bound.Push(e.name);
+  }
+  Json bounds = Json::Array();
+  for (const std::string& name : config.free) {
+    const auto it = config.bounds.find(name);
+    if (it == config.bounds.end()) continue;
+    const double sign = model.ConventionSign(model.IndexOf(name));
+    const double lo = sign > 0 ? it->second.first : -it->second.second;
+    const double hi = sign > 0 ? it->second.second : -it->second.first;
+    const auto source = config.bound_sources.find(name);
+    bounds.Push(Json::Object()
+                    .Set("name", name)
+                    .Set("lower", std::isfinite(lo) ? Json(lo) : Json())
+                    .Set("upper", std::isfinite(hi) ? Json(hi) : Json())
+                    .Set("source", source != config.bound_sources.end() ? source->second : "user"));
+  }
+  report->Set("default_bounds", default_bounds).Set("bounds", bounds).Set("at_bound", at_bound);
+}
+
 }  // namespace
 
 std::vector<std::string> SelectFreeCoefficients(const CoefficientSet& set, const std::string& free_text,
@@ -143,6 +216,8 @@ FitConfig MakeFitConfig(const Model& model, const CoefficientSet& set, const Fit
   FitConfig config;
   config.free = SelectFreeCoefficients(set, setup.free, setup.fixed, setup.where);
   AddBounds(model, setup.bounds, &config);
+  for (const auto& [name, bound] : config.bounds) config.bound_sources[name] = "user";
+  if (setup.default_bounds) AddPhysicalBounds(model, set, &config);
   AddPriors(model, set, setup, PresetOf(Trim(setup.free)) == FreePreset::kMissing, &config);
   return config;
 }
@@ -182,8 +257,10 @@ void RunFitWorkflow(const Database& database, const std::string& ship_id, const 
   }
   Identify(model, trials, result->config, identification, &result->parameters, &result->summary);
 
+  NoteBounds(model, result->config, &result->summary);
   result->report = FitReport(model, ship, set, trials, identification, options.command, result->start_note,
                              result->summary);
+  AddBoundsReport(model, result->config, options.setup.default_bounds, result->summary, &result->report);
   result->fitted = FittedCoefficients(model, result->summary);
   WriteBackOptions write_back = options.write_back;
   if (write_back.source.empty()) {

@@ -31,7 +31,11 @@ void RegisterFit(CLI::App* cmd, FitArgs* args) {
                   "estimates become priors: sigma = std_error, else --prior-sigma, else 30 %)")
       ->required();
   cmd->add_option("--fixed", args->fixed, "Coefficients to keep fixed (removed from --free)");
-  cmd->add_option("--bound", args->bounds, "NAME=LO:HI in the set's own convention (repeatable)");
+  cmd->add_option("--bound", args->bounds,
+                  "NAME=LO:HI in the set's own convention (repeatable); narrows the coefficient's physical range");
+  cmd->add_flag("--no-default-bounds", args->no_default_bounds,
+                "Do not bound the free coefficients by their physical ranges (Yv <= 0, 0 <= wP0 < 1, ...; "
+                "docs/identification.md, \"Fitting real records\")");
   auto* ps = cmd->add_option("--prior-sigma", args->prior_sigma,
                              "Gaussian prior on every free coefficient: sigma = REL * |start value| (REL > 0)");
   ps->check(NumberRange(0.0, 1e6, /*open_low=*/true));
@@ -116,6 +120,7 @@ FitSetupOptions MakeSetup(const FitArgs& args, const std::string& ship_id, const
   setup.free = args.free;
   setup.fixed = args.fixed;
   setup.bounds = args.bounds;
+  setup.default_bounds = !args.no_default_bounds;
   setup.prior_sigma = args.prior_sigma;
   setup.priors = args.priors;
   setup.loss = args.loss;

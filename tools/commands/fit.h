@@ -18,6 +18,7 @@ struct FitArgs : ShipArgs, ThreadsArgs {
   std::string free;
   std::string fixed;
   std::vector<std::string> bounds;
+  bool no_default_bounds = false;
   double prior_sigma = 0.0;
   std::vector<std::string> priors;
   std::string loss = "none";

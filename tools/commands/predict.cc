@@ -27,6 +27,9 @@ void RegisterPredict(CLI::App* cmd, PredictArgs* args) {
                   "the command of the ship's servo (with its lag compensated); auto (default) = record where it "
                   "moves faster than the ship's rudder_rate_max_degps, else servo")
       ->check(CLI::IsMember(EnumNames(kRudderReplayTable)));
+  cmd->add_option("--horizon", args->horizon,
+                  "Windowed prediction: cut each trial into non-overlapping windows of each horizon (s, e.g. "
+                  "10,30,60,90), predict each from its measured first state; PRED.json windows and horizons");
   cmd->add_option("--initial-window", args->initial_window,
                   "Seconds of the first samples the measured initial state is estimated from (default 1)");
   cmd->add_option("--reference-speed", args->reference_speed,
@@ -42,10 +45,24 @@ void RegisterPredict(CLI::App* cmd, PredictArgs* args) {
       "--trial trials/mariner/turn35.csv --report PRED.json --out-dir predictions");
 }
 
+std::vector<double> ParseHorizons(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  if (Trim(text).empty()) return out;
+  for (const std::string& item : Split(text, ',')) {
+    double h = 0.0;
+    if (!ParseDecimal(Trim(item), &h) || !(h > 0) || h > 1e5) {
+      throw InputError(option + " '" + text + "': expected horizons in seconds, e.g. 10,30,60,90 (each in (0, 1e5])");
+    }
+    out.push_back(h);
+  }
+  return out;
+}
+
 int RunPredict(const PredictArgs& args) {
   PredictionOptions options;
   EnumFromString(kClosedLoopTable, args.closed_loop, &options.closed_loop);
   EnumFromString(kRudderReplayTable, args.rudder_replay, &options.rudder_replay);
+  options.horizons = ParseHorizons(args.horizon, "--horizon");
   options.initial_window = args.initial_window;
   options.reference_speed = args.reference_speed;
   options.integrator.tolerance = args.tolerance;

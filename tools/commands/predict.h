@@ -19,6 +19,7 @@ struct PredictArgs : ShipArgs, IntegratorArgs {
   std::vector<std::string> trials;
   std::string closed_loop = "auto";
   std::string rudder_replay = "auto";
+  std::string horizon;  // "10,30,60,90" [s]: windowed held-out prediction
   double initial_window = 1.0;
   double reference_speed = 0.0;
   InputArgs inputs;
@@ -30,6 +31,8 @@ struct PredictArgs : ShipArgs, IntegratorArgs {
 // bound to *args (which must outlive parsing).
 void RegisterPredict(CLI::App* cmd, PredictArgs* args);
 int RunPredict(const PredictArgs& args);
+// "10,30,60" -> {10, 30, 60} [s]; "" -> none. @throws InputError naming `option`.
+std::vector<double> ParseHorizons(const std::string& text, const std::string& option);
 
 }  // namespace shipfit::tools
 

@@ -12,6 +12,7 @@
 #ifndef SHIPFIT_COEFFICIENTS_SCHEMA_H_
 #define SHIPFIT_COEFFICIENTS_SCHEMA_H_
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,18 @@ const NamedCoefficientInfo* FindNamedCoefficient(Family f, const std::string& na
 // An MMG hull monomial: X, Y or N followed by v and r letters (at most degree 4), e.g. "Yvvr"
 // -> Y_H' term v'^2 r'. Fills the powers into *pv, *pr and the equation (0 X, 1 Y, 2 N).
 bool ParseMmgHullName(const std::string& name, int* equation, int* pv, int* pr);
+
+// The physical range of a coefficient, with its reason (docs/identification.md, "Physical ranges"):
+// the sign a hydrodynamic derivative must have, the interval a fraction lies in, a positive added mass.
+// A strict inequality is stored as the closed bound (Yv < 0: upper 0). The fit applies these as bounds
+// by default. Values in the set's stored convention (every ranged coefficient is even in the rudder).
+struct PhysicalRange {
+  double lower;  // -infinity when none
+  double upper;  // +infinity when none
+  const char* reason;
+};
+// nullopt when the family states no range for the name.
+std::optional<PhysicalRange> PhysicalRangeOf(Family f, const std::string& name);
 
 // True when a set of family f may hold a coefficient called `name`; otherwise *why says why (and
 // names the family the name belongs to, when it belongs to another).

@@ -91,7 +91,9 @@ struct Prior {
 struct FitConfig {
   std::vector<std::string> free;
   std::map<std::string, Prior> priors;                          // internal convention
-  std::map<std::string, std::pair<double, double>> bounds;      // internal convention, lo < hi
+  std::map<std::string, std::pair<double, double>> bounds;      // internal convention, lo < hi (+-inf: open)
+  // Where each bound comes from, for the report: "physical: <reason>", "user", or "user, within physical".
+  std::map<std::string, std::string> bound_sources;
 };
 
 struct ChannelSigmas {

@@ -56,7 +56,32 @@ struct PredictionOptions {
   double speed_factor = 2.0;
   double yaw_rate_factor = 3.0;
   double spin_margin_deg = 180.0;
+  // Windowed held-out prediction (--horizon 10,30,60,90) [s]: each trial is cut into non-overlapping
+  // windows of each horizon within its stretches of valid samples (weight > 0, finite x, y, psi; a
+  // time step over 3 x the median, or an invalid sample, ends a stretch; the last window of a stretch
+  // ends at most H from its start and a shorter remainder is dropped), each predicted from its
+  // measured state at its first sample with the recorded inputs, the rudder replayed. Empty: none.
+  std::vector<double> horizons;
   bool IsValid(std::string* why) const;
+};
+
+// One window of a windowed prediction.
+struct WindowPrediction {
+  std::string file;
+  double start = 0.0, horizon = 0.0;  // [s] file time, length
+  double end = 0.0;                   // [s] time of the window's last sample
+  double endpoint_error_m = 0.0;      // |predicted - measured position| at the last sample; NaN if diverged
+  double position_rms_m = 0.0;        // over the window; NaN if diverged
+  bool diverged = false;
+  Json ToJson() const;
+};
+
+// Per horizon, over the windows that did not diverge (NaN when none).
+struct HorizonSummary {
+  double horizon = 0.0;
+  int windows = 0, diverged = 0;
+  double endpoint_mse_m2 = 0.0, endpoint_rms_m = 0.0, median_position_rms_m = 0.0;
+  Json ToJson() const;
 };
 
 struct PredictionTrial {
@@ -90,6 +115,8 @@ struct TrialPrediction {
 
 struct PredictionSummary {
   std::vector<TrialPrediction> trials;
+  std::vector<WindowPrediction> windows;    // with PredictionOptions::horizons
+  std::vector<HorizonSummary> horizons;
   // Medians over the trials that did not diverge (NaN when none).
   double median_position_rms_m = 0.0, median_position_rms_L = 0.0, median_heading_rms_deg = 0.0;
   int diverged = 0;
@@ -101,6 +128,15 @@ struct PredictionSummary {
 // and finite position and heading, no rudder channel, or the model needs an input nobody gives.
 void Predict(const Model& model, const std::vector<PredictionTrial>& trials, const PredictionOptions& options,
              PredictionSummary* summary);
+
+// The windows of PredictionOptions::horizons alone (Predict() adds them to its summary): every window
+// of every trial, and the per-horizon summaries. @throws InputError as Predict().
+void PredictWindows(const Model& model, const std::vector<PredictionTrial>& trials, const PredictionOptions& options,
+                    std::vector<WindowPrediction>* windows, std::vector<HorizonSummary>* horizons);
+
+// The window starts of horizon H in a trial (file times of the first samples), and each window's last
+// sample index: see PredictionOptions::horizons.
+std::vector<std::pair<std::size_t, std::size_t>> CutWindows(const Trajectory& trial, double horizon);
 
 // The measured state at time t0 from the samples in [t0, t0 + window] with weight > 0 (at least
 // the first two valid ones; window 0 = the first sample): each channel by a straight-line

@@ -38,7 +38,9 @@ constexpr EnumEntry<FreePreset> kFreePresetTable[] = {{FreePreset::kLinear, "lin
 struct FitSetupOptions {
   std::string free;                  // NAME,NAME,... | linear | nonlinear | missing
   std::string fixed;                 // NAME,... removed from the free set
-  std::vector<std::string> bounds;   // NAME=LO:HI in the set's own convention
+  std::vector<std::string> bounds;   // NAME=LO:HI in the set's own convention (narrows a physical range)
+  // The family's physical ranges (PhysicalRangeOf) as bounds on the free coefficients (--no-default-bounds: off).
+  bool default_bounds = true;
   double prior_sigma = 0.0;          // > 0: Gaussian prior sigma = REL * |start| on every free coefficient
   std::vector<std::string> priors;   // NAME=SIGMA around the start value
   std::string loss = "none";         // none | huber:S | cauchy:S
@@ -60,8 +62,10 @@ std::vector<std::string> SelectFreeCoefficients(const CoefficientSet& set, const
 
 // Free set, bounds and priors for Identify(), converted to the model's internal convention: a bound
 // [lo, hi] of a coefficient with ConventionSign -1 becomes [-hi, -lo]; priors are centred on the
-// model's (start) parameters. Under --free missing every estimate without a prior gets one: sigma =
-// its std_error, else 30 % of |value|. @throws InputError naming the option and the coefficient.
+// model's (start) parameters. With setup.default_bounds every free coefficient with a physical range
+// (schema.h PhysicalRangeOf) is bounded by it, a --bound narrowing it. Under --free missing every
+// estimate without a prior gets one: sigma = its std_error, else 30 % of |value|. @throws InputError
+// naming the option and the coefficient (also a start outside its physical range).
 FitConfig MakeFitConfig(const Model& model, const CoefficientSet& set, const FitSetupOptions& setup);
 
 // Applies the text settings (sigma, loss, shooting) to `options`. @throws InputError "--sigma: ...",
