@@ -27,7 +27,7 @@ set_target_properties(_shipfit PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY_RELWITHDEBINFO ${SHIPFIT_PYTHON_PACKAGE_DIR})
 
 # The pure-Python files, copied into the build tree whenever they change.
-set(_shipfit_py_files __init__.py __init__.pyi py.typed distributed.py)
+set(_shipfit_py_files __init__.py __init__.pyi py.typed distributed.py distributed_bench.py)
 set(_shipfit_py_outputs)
 foreach(f ${_shipfit_py_files})
   add_custom_command(OUTPUT ${SHIPFIT_PYTHON_PACKAGE_DIR}/${f}

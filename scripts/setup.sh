@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make pkg-config libceres-dev libeigen3-dev libtinyxml2-dev libgtest-dev libgmock-dev
           libcli11-dev libgeographiclib-dev libbenchmark-dev fonts-dejavu-core libimgui-dev libglfw3-dev libstb-dev xvfb xauth libgl1-mesa-dri mesa-utils chromium
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas libxml2-utils)
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-distributed libxml2-utils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -388,8 +388,7 @@ def _crossval_fold(fold: int, ship: Mapping[str, str], trials: Sequence[Mapping[
         ok=True, error=None, ship=start.get("ship"), set=start.get("set"), converged=result.converged,
         iterations=report.get("iterations"), initial_cost=report.get("initial_cost"),
         final_cost=report.get("final_cost"),
-        coefficients=[{k: c[k] for k in ("name", "start", "value", "std_error", "at_bound")} for c in
-                      result.coefficients],
+        coefficients=report["coefficients"],
         start=_prediction_errors(start), fitted=_prediction_errors(fitted),
     )
     return out
@@ -434,8 +433,8 @@ def crossval(
     ``predict_options`` (closed_loop, integrator, tolerance).
 
     Returns {"ship", "set", "scheme", "trials", "free", "folds": [per fold: held_out, trained_on,
-    ok, error, converged, iterations, initial_cost, final_cost, coefficients (name, start, value,
-    std_error, at_bound), start and fitted: {"trials": [file, position_rms_m, position_rms_L,
+    ok, error, converged, iterations, initial_cost, final_cost, coefficients (FIT.json's: name, start,
+    value, std_error, relative_change, relative_std_error, at_bound), start and fitted: {"trials": [file, position_rms_m, position_rms_L,
     heading_rms_deg, diverged, divergence_reason, errors_percent], "summary": PRED.json's}],
     "summary": {folds, failed, converged, start, fitted (mean/median/max held-out position RMS,
     mean/median heading RMS, diverged), position_rms_change_percent, coefficients: {name: mean,
@@ -523,6 +522,12 @@ def _fit_job(name: str, ship: Mapping[str, str], trials: Sequence[Mapping[str, A
     return {"name": name, "ok": True, "error": None, "report": result.report, "database": result.database.to_xml()}
 
 
+def _fit_jobs(batch: Sequence[Tuple[str, Mapping[str, str], Sequence[Mapping[str, Any]], Mapping[str, Any]]]
+              ) -> List[Dict[str, Any]]:
+    """Several fleet jobs in one task (each fails alone)."""
+    return [_fit_job(*job) for job in batch]
+
+
 def _failed_job(name: str, e: BaseException) -> Dict[str, Any]:
     message = str(e) if isinstance(e, InputError) else f"{type(e).__name__}: {e}"
     return {"name": name, "ok": False, "error": f"shipfit fit: error: {message}", "report": None, "database": None}
@@ -535,6 +540,7 @@ def fit_many(
     local_threads: int = 1,
     progress: Progress = False,
     timing: Optional[Dict[str, Any]] = None,
+    jobs_per_task: int = 1,
     retries: int = 0,
 ) -> List[Dict[str, Any]]:
     """A fleet of fits, one task per job.
@@ -546,6 +552,10 @@ def fit_many(
     "database" (the tuned database's XML text)}. A job that fails (bad input, unreadable file, a
     worker lost three times) has ok False, report and database None and error the command line's
     line, ``shipfit fit: error: MESSAGE``; the other jobs are never affected.
+
+    jobs_per_task: jobs sent together as one task (for short fits: the scheduler's overhead per
+    task, a few ms, is then shared; a failing job still fails alone). retries: Dask retries of a
+    task that raised (a job's own error never raises; a lost worker's tasks are re-run anyway).
     """
     prepared = []
     for i, job in enumerate(jobs):
@@ -557,10 +567,12 @@ def fit_many(
             p["failed"] = _failed_job(p["name"], e)
         prepared.append(p)
     todo = [p for p in prepared if "failed" not in p]
-    args = [(p["name"], p["ship"], p["trials"], p["options"]) for p in todo]
-    results = _run("fleet", _fit_job, args, client, local_threads, progress, timing,
-                   on_error=lambda i, e: _failed_job(todo[i]["name"], e), retries=retries)
-    by_job = iter(results)
+    per_task = max(1, int(jobs_per_task))
+    batches = [todo[k:k + per_task] for k in range(0, len(todo), per_task)]
+    args = [([(p["name"], p["ship"], p["trials"], p["options"]) for p in batch],) for batch in batches]
+    results = _run("fleet", _fit_jobs, args, client, local_threads, progress, timing,
+                   on_error=lambda i, e: [_failed_job(p["name"], e) for p in batches[i]], retries=retries)
+    by_job = iter(r for batch in results for r in batch)
     return [p["failed"] if "failed" in p else next(by_job) for p in prepared]
 
 
@@ -920,7 +932,7 @@ def uncertainty(
         x = good[:, j].tolist()
         entry = {"nominal": nominal[j]}
         if len(x) >= 2:
-            xs = sorted(x)
+            xs = np.sort(good[:, j]).tolist()
             entry.update(mean=_mean(x), std=_std(x), q025=_quantile(xs, 0.025), q975=_quantile(xs, 0.975),
                          min=xs[0], max=xs[-1])
         else:
@@ -951,8 +963,8 @@ def uncertainty(
         "seed": int(seed),
         "chunk_size": size,
         "chunks": len(starts),
-        "rng": "numpy PCG64(seed), sample s from draw s*2*ceil(n/2) on (PCG64.advance); Box-Muller on 53-bit "
-               "uniforms; p = mean + A z (A A^T = C, Cholesky)",
+        "rng": "one numpy PCG64(seed) stream, sample s from its draw 2 s ceil(n/2) on (PCG64.advance); Box-Muller "
+               "on 53-bit uniforms; p = mean + A z with A A^T = C (Cholesky)",
         "integrator": library.get("integrator", "dopri"),
         "tolerance": float(tolerance),
         "duration": library.get("duration", "until the manoeuvre is complete"),

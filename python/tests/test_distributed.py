@@ -43,15 +43,28 @@ def client():
     cluster.close()
 
 
-def _without_clock(results):
-    """Fleet results without FIT.json's time_s (the fit's own wall time, never reproducible)."""
-    out = []
-    for r in results:
-        r = dict(r)
-        if r["report"] is not None:
-            r["report"] = {k: v for k, v in r["report"].items() if k != "time_s"}
-        out.append(r)
-    return out
+# The numbers of a fit that come from the library's Ceres covariance. They are not reproducible to
+# the last bit even between two serial fits in one process (about 1e-14 relative; the dense SVD's
+# column order follows the parameter blocks' heap addresses), so FIT.json's 12 digits differ in
+# the last digit for a few numbers in a thousand; they are compared to 1e-9 relative, all else
+# exactly.
+_COVARIANCE_KEYS = {"std_error", "relative_std_error", "correlation", "posterior_prior_ratio"}
+
+
+def _same(a, b, where="", loose=False):
+    if isinstance(b, dict):
+        assert isinstance(a, dict) and list(a) == list(b), f"{where}: keys {list(a)} vs {list(b)}"
+        for k in b:
+            if k != "time_s":  # FIT.json's time_s: the fit's own wall time
+                _same(a[k], b[k], f"{where}.{k}", loose or k in _COVARIANCE_KEYS)
+    elif isinstance(b, (list, tuple)):
+        assert isinstance(a, (list, tuple)) and len(a) == len(b), where
+        for i, (x, y) in enumerate(zip(a, b)):
+            _same(x, y, f"{where}[{i}]", loose)
+    elif loose and isinstance(b, float) and isinstance(a, float):
+        assert a == pytest.approx(b, rel=1e-9), f"{where}: {a!r} vs {b!r}"
+    else:
+        assert type(a) is type(b) and a == b, f"{where}: {a!r} vs {b!r}"
 
 
 def _kill_a_busy_worker(client, killed):
@@ -64,20 +77,20 @@ def _kill_a_busy_worker(client, killed):
         time.sleep(0.01)
     address = busy[0] if busy else next(iter(pids))
     os.kill(pids[address], signal.SIGKILL)
-    killed.append((address, pids[address]))
+    killed.append((address, pids[address], bool(busy)))
 
 
 # ---- crossval ---------------------------------------------------------------------------------
 def test_crossval_on_two_workers_equals_serial(client):
     serial = sd.crossval(MARINER, TRIALS, "Nr,Nv", folds="loo", **FIT)
-    assert sd.crossval(MARINER, TRIALS, "Nr,Nv", folds="loo", client=client, **FIT) == serial
+    _same(sd.crossval(MARINER, TRIALS, "Nr,Nv", folds="loo", client=client, **FIT), serial)
     assert serial["scheme"] == "leave-one-trial-out" and len(serial["folds"]) == 4
     assert serial["summary"]["failed"] == 0 and serial["summary"]["converged"] == 4
     # Each fold is shipfit.fit on the other trials and shipfit.predict of the held-out one.
     fold = serial["folds"][2]
     assert fold["held_out"] == [TRIALS[2]] and fold["trained_on"] == [TRIALS[0], TRIALS[1], TRIALS[3]]
     direct = shipfit.fit(MARINER, fold["trained_on"], "Nr,Nv", threads=1, **FIT)
-    assert [c["value"] for c in fold["coefficients"]] == [c["value"] for c in direct.coefficients]
+    _same(fold["coefficients"], direct.report["coefficients"])
     held_out = shipfit.predict(direct.database, [TRIALS[2]])["trials"][0]
     assert fold["fitted"]["trials"][0]["position_rms_m"] == held_out["position_rms_m"]
     start = shipfit.predict(MARINER, [TRIALS[2]])["trials"][0]
@@ -97,8 +110,8 @@ def test_crossval_k_folds_of_trials_in_memory(client):
         trial.name = m
         runs.append(trial)
     serial = sd.crossval(MARINER, runs, ["Nr"], folds=2, **FIT)
-    assert sd.crossval(MARINER, runs, ["Nr"], folds=2, client=client, **FIT) == serial
-    assert sd.crossval(MARINER, runs, ["Nr"], folds=2, local_threads=2, **FIT) == serial
+    _same(sd.crossval(MARINER, runs, ["Nr"], folds=2, client=client, **FIT), serial)
+    _same(sd.crossval(MARINER, runs, ["Nr"], folds=2, local_threads=2, **FIT), serial)
     assert [f["held_out"] for f in serial["folds"]] == [["zigzag:10/10", "turn:20"], ["zigzag:20/20"]]
     for fold in serial["folds"]:  # noise-free trials of the truth: Nr recovered
         assert fold["coefficients"][0]["value"] == pytest.approx(truth.ships[0].sets[0]["Nr"].value, rel=1e-3)
@@ -126,7 +139,7 @@ def test_fit_many_on_two_workers_equals_serial_and_bad_jobs_fail_alone(client):
     jobs = _fleet()
     serial = sd.fit_many(jobs)
     dist = sd.fit_many(jobs, client=client)
-    assert _without_clock(dist) == _without_clock(serial)
+    _same(dist, serial)
     by_name = {r["name"]: r for r in serial}
     assert [r["name"] for r in serial] == [f"fit{i}" for i in range(4)] + [
         "arrays", "bad-free", "missing-trial", "broken-xml", "bad-bound", "job10"]
@@ -142,8 +155,7 @@ def test_fit_many_on_two_workers_equals_serial_and_bad_jobs_fail_alone(client):
         r = by_name[f"fit{i}"]
         direct = shipfit.fit(MARINER, [trial], "Nr,Nv", threads=1, **FIT)
         assert r["ok"] and r["error"] is None
-        assert {k: v for k, v in r["report"].items() if k != "time_s"} == \
-            {k: v for k, v in direct.report.items() if k != "time_s"}
+        _same(r["report"], direct.report)
         assert r["database"] == direct.database.to_xml()
     assert by_name["job10"]["ok"] and by_name["job10"]["report"]["coefficients"][0]["name"] == "Nd"
     tuned = shipfit.Database.parse(by_name["arrays"]["database"])
@@ -178,10 +190,10 @@ def test_fleet_with_a_worker_killed_mid_batch(client):
 
     timing = {}
     dist = sd.fit_many(jobs, client=client, progress=progress, timing=timing)
-    assert killed
+    assert killed and killed[0][2], "no worker was running a task of the batch"
     assert all(r["ok"] for r in dist), [r["error"] for r in dist if not r["ok"]]
     assert [r["name"] for r in dist] == [j["name"] for j in jobs]  # each once, in job order
-    assert _without_clock(dist) == _without_clock(serial)
+    _same(dist, serial)
     assert timing["tasks"] == 12
     client.wait_for_workers(2, timeout=60)  # the nanny has restarted the killed worker
 
@@ -195,7 +207,8 @@ def test_sweep_full_factorial_on_two_workers_equals_serial(client):
     pd.testing.assert_frame_equal(dist, serial, check_exact=True)
     assert len(serial) == 12 and list(serial.columns[:6]) == ["point", "Nr", "L", "manoeuvre", "status", "error"]
     assert (serial["status"] == "complete").all() and serial["error"].isna().all()
-    assert list(serial["Nr"][::2]) == [-2.0e-3] * 4 + [-1.66e-3] * 4 + [-1.3e-3] * 4
+    assert list(serial["Nr"][::2]) == [-2.0e-3] * 2 + [-1.66e-3] * 2 + [-1.3e-3] * 2
+    assert list(serial["L"][::2]) == [150.0, 160.93] * 3
     # A row is shipfit.simulate of the changed database.
     db = shipfit.Database.load(MARINER)
     db.ships[0].sets[0]["Nr"].value = -1.3e-3
@@ -273,7 +286,7 @@ def test_uncertainty_with_a_worker_killed_mid_batch(client):
 
     timing = {}
     dist = sd.uncertainty(MARINER, client=client, progress=progress, timing=timing, **kw)
-    assert killed
+    assert killed and killed[0][2], "no worker was running a task of the batch"
     assert dist == serial
     assert dist["samples"] == 3200 and dist["failed"] == 0 and timing["tasks"] == 16
     client.wait_for_workers(2, timeout=60)
@@ -336,7 +349,7 @@ def test_command_line_crossval_in_process(tmp_path):
     run = _cli(["cv.json", "--threads", "2", "--out", "cv-out.json", "--timing", "timing.json"], tmp_path)
     assert run.returncode == 0, run.stderr
     serial = sd.crossval(MARINER, TRIALS[:3], "Nr", folds="loo", shooting="single")
-    assert json.loads((tmp_path / "cv-out.json").read_text()) == json.loads(json.dumps(serial))
+    _same(json.loads((tmp_path / "cv-out.json").read_text()), json.loads(json.dumps(serial)))
     timing = json.loads((tmp_path / "timing.json").read_text())
     assert timing["tasks"] == 3 and timing["slots"] == 2
     bad = _cli(["missing.json"], tmp_path)

@@ -408,7 +408,20 @@ void AddSegments(FitData* data, std::size_t k, double* theta, const std::vector<
     ceres::LossFunction* loss = nullptr;
     if (options.loss == LossType::kHuber) loss = new ceres::HuberLoss(options.loss_scale);
     if (options.loss == LossType::kCauchy) loss = new ceres::CauchyLoss(options.loss_scale);
-    problem->AddResidualBlock(cost, loss, blocks);
+    const ceres::ResidualBlockId id = problem->AddResidualBlock(cost, loss, blocks);
+    // The time of each row: the measured channels of every sample, then the continuity gap at the segment's end.
+    FitData::BlockRows rows;
+    rows.trial = static_cast<int>(k);
+    int present = 0;
+    for (int st = 0; st < kFitStates; ++st) present += s.measured[st].empty() ? 0 : 1;
+    const int last = spec.measure_last ? spec.i1 : spec.i1 - 1;
+    for (int i = spec.i0; i <= last; ++i) {
+      for (int c = 0; c < present; ++c) rows.times.push_back(s.t[static_cast<std::size_t>(i)]);
+    }
+    if (spec.continuity) {
+      for (int c = 0; c < kFitStates; ++c) rows.times.push_back(s.t[static_cast<std::size_t>(spec.i1)]);
+    }
+    data->block_rows[id] = std::move(rows);
   }
 }
 
@@ -418,6 +431,7 @@ std::unique_ptr<ceres::Problem> BuildFitProblem(FitData* data, bool multiple, st
                                                 NodeStates* nodes, NodeSamples* node_samples) {
   ceres::Problem::Options problem_options;
   auto problem = std::make_unique<ceres::Problem>(problem_options);
+  data->block_rows.clear();
   double* theta_ptr = theta->data();
   AddCoefficients(*data, theta_ptr, problem.get());
   for (std::size_t k = 0; k < data->samples.size(); ++k) {

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <atomic>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +53,13 @@ struct FitData {
   double sigma_continuity[kFitStates] = {};
   bool speed_from_first = false;         // ReferenceSpeedSource::kFirstSample
   std::atomic<int> rejected{0};          // evaluations rejected because the simulation diverged
+  // The measurement rows of the residual blocks of the current stage's problem: the trial and the time of
+  // each row (the clusters of the robust covariance). Rebuilt by BuildFitProblem.
+  struct BlockRows {
+    int trial = 0;
+    std::vector<double> times;  // one per residual row
+  };
+  std::map<ceres::ResidualBlockId, BlockRows> block_rows;
 };
 
 // A trial's samples, inputs, reference speed, envelope and RK4 substeps. Notes on unused inputs go
@@ -98,8 +106,12 @@ FitSolution SolveFit(FitData* data, bool use_multiple, std::vector<double>* thet
 
 // Covariance of the scaled coefficients (Ceres, DENSE_SVD), scaled by the residual variance, and
 // the identifiability report: the SVD of the Jacobian's coefficient columns scaled by |p_j|.
+// With data's block_rows and cluster_length > 0, the cluster-robust (sandwich) covariance with the
+// trials' time blocks of cluster_length seconds as clusters replaces the classic one downstream
+// (summary->covariance; the classic stays in covariance_classic).
 void ReportCovarianceAndIdentifiability(ceres::Problem* problem, std::vector<double>* theta, const FreeMap& free,
-                                        NodeStates* nodes, int threads, IdentificationSummary* summary);
+                                        NodeStates* nodes, int threads, const FitData& data, double cluster_length,
+                                        IdentificationSummary* summary);
 
 // A trial's report: its estimated initial state, the RMS before (start coefficients, guessed
 // initial state) and after (fitted, estimated initial state), and the re-simulated record.

@@ -4,17 +4,150 @@
 #include <cstdlib>
 #include <limits>
 
+#include <map>
+
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 #include <glog/logging.h>
 
 #include "fit_problem.h"
+#include "shipfit/core/text.h"
 
 namespace shipfit::internal {
 
 // Covariance of the scaled coefficients (Ceres, DENSE_SVD), scaled by the residual variance, and
 // the identifiability report: the SVD of the Jacobian's coefficient columns scaled by |p_j|.
+namespace {
+
+// Largest number of parameters (coefficients and node states) for the dense bread of the robust covariance.
+constexpr int kMaxRobustParameters = 3000;
+// Up to this many, the jackknife (CR3) form; above it the CR1 form (cheaper, a little optimistic).
+constexpr int kMaxJackknifeParameters = 150;
+
+// The cluster-robust covariance of the scaled coefficients theta (CR1: G / (G - 1) (N - 1) / (N - P)),
+// (J^T J)^-1 (sum_g J_g^T r_g r_g^T J_g) (J^T J)^-1 over the clusters g: the time blocks of cluster_length
+// seconds of each trial (rows that are not measurements, priors and anchors, are clusters of their own).
+// False (with *why) when it cannot be computed.
+bool RobustCovariance(ceres::Problem* problem, std::vector<double>* theta, const FreeMap& free, NodeStates* nodes,
+                      int threads, const FitData& data, double cluster_length, Eigen::MatrixXd* cov, int* clusters,
+                      std::string* why) {
+  const int nfree = free.size();
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks = {theta->data()};
+  for (auto& nd : *nodes) {
+    for (auto& node : nd) eo.parameter_blocks.push_back(node.data());
+  }
+  problem->GetResidualBlocks(&eo.residual_blocks);
+  eo.num_threads = threads;
+  const int np = nfree + kFitStates * (static_cast<int>(eo.parameter_blocks.size()) - 1);
+  if (np > kMaxRobustParameters) {
+    *why = "too many node states for the dense robust covariance (" + std::to_string(np) + " parameters)";
+    return false;
+  }
+  ceres::CRSMatrix crs;
+  std::vector<double> residuals;
+  double cost = 0.0;
+  if (!problem->Evaluate(eo, &cost, &residuals, nullptr, &crs)) {
+    *why = "the residuals could not be evaluated";
+    return false;
+  }
+  // The cluster of each row.
+  std::vector<int> row_cluster;
+  std::map<std::pair<int, long>, int> index;
+  int next = 0;
+  for (ceres::ResidualBlockId id : eo.residual_blocks) {
+    const int rows = problem->GetCostFunctionForResidualBlock(id)->num_residuals();
+    const auto it = data.block_rows.find(id);
+    for (int r = 0; r < rows; ++r) {
+      if (it == data.block_rows.end() || r >= static_cast<int>(it->second.times.size())) {
+        row_cluster.push_back(next++);
+        continue;
+      }
+      const int k = it->second.trial;
+      const double t0 = data.samples[static_cast<std::size_t>(k)].t.front();
+      const long block = static_cast<long>(std::floor((it->second.times[static_cast<std::size_t>(r)] - t0) / cluster_length));
+      auto [slot, added] = index.emplace(std::make_pair(k, block), next);
+      if (added) ++next;
+      row_cluster.push_back(slot->second);
+    }
+  }
+  if (static_cast<int>(row_cluster.size()) != crs.num_rows) {
+    *why = "the residual rows do not match their blocks";
+    return false;
+  }
+  const int g_count = next;
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(np, np);
+  Eigen::MatrixXd scores = Eigen::MatrixXd::Zero(np, g_count);
+  for (int row = 0; row < crs.num_rows; ++row) {
+    const int a = crs.rows[static_cast<std::size_t>(row)], b = crs.rows[static_cast<std::size_t>(row) + 1];
+    const double res = residuals[static_cast<std::size_t>(row)];
+    for (int p = a; p < b; ++p) {
+      const int cp = crs.cols[static_cast<std::size_t>(p)];
+      const double vp = crs.values[static_cast<std::size_t>(p)];
+      scores(cp, row_cluster[static_cast<std::size_t>(row)]) += vp * res;
+      for (int q = a; q < b; ++q) h(cp, crs.cols[static_cast<std::size_t>(q)]) += vp * crs.values[static_cast<std::size_t>(q)];
+    }
+  }
+  Eigen::LDLT<Eigen::MatrixXd> ldlt(h);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) {
+    *why = "J^T J is not positive definite";
+    return false;
+  }
+  const double n = static_cast<double>(crs.num_rows);
+  const double g = static_cast<double>(g_count);
+  if (g_count < 2 || n <= np) {
+    *why = "too few clusters or residuals";
+    return false;
+  }
+  *clusters = g_count;
+  if (np <= kMaxJackknifeParameters) {
+    // CR3, the delete-one-cluster jackknife in one Gauss-Newton step: theta_(-g) - theta = (J^T J - J_g^T J_g)^-1
+    // J_g^T r_g; V = (G - 1) / G sum (d_g - mean)(d_g - mean)^T. CR1 understates the errors by ~20 % with a few
+    // dozen clusters and nuisance initial states (the fitted residuals are smaller than the noise).
+    std::vector<std::vector<int>> rows_of(static_cast<std::size_t>(g_count));
+    for (int row = 0; row < crs.num_rows; ++row) rows_of[static_cast<std::size_t>(row_cluster[static_cast<std::size_t>(row)])].push_back(row);
+    Eigen::MatrixXd d(nfree, g_count);
+    for (int c = 0; c < g_count; ++c) {
+      Eigen::MatrixXd hg = Eigen::MatrixXd::Zero(np, np);
+      for (int row : rows_of[static_cast<std::size_t>(c)]) {
+        const int a = crs.rows[static_cast<std::size_t>(row)], b = crs.rows[static_cast<std::size_t>(row) + 1];
+        for (int p = a; p < b; ++p) {
+          for (int q = a; q < b; ++q) {
+            hg(crs.cols[static_cast<std::size_t>(p)], crs.cols[static_cast<std::size_t>(q)]) +=
+                crs.values[static_cast<std::size_t>(p)] * crs.values[static_cast<std::size_t>(q)];
+          }
+        }
+      }
+      Eigen::LDLT<Eigen::MatrixXd> without(h - hg);
+      const Eigen::VectorXd step = without.info() == Eigen::Success && without.isPositive()
+                                       ? Eigen::VectorXd(without.solve(scores.col(c)))
+                                       : Eigen::VectorXd(ldlt.solve(scores.col(c)));  // the cluster holds a node alone
+      d.col(c) = step.head(nfree);
+    }
+    const Eigen::VectorXd mean = d.rowwise().mean();
+    const Eigen::MatrixXd centred = d.colwise() - mean;
+    *cov = (g - 1.0) / g * centred * centred.transpose();
+  } else {
+    // CR1: only the coefficients' rows of the bread B = (J^T J)^-1; G / (G - 1) (N - 1) / (N - P).
+    Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(np, nfree);
+    for (int j = 0; j < nfree; ++j) unit(j, j) = 1.0;
+    const Eigen::MatrixXd bread = ldlt.solve(unit).transpose();  // nfree x np
+    const Eigen::MatrixXd projected = bread * scores;             // nfree x G
+    const double correction = g / (g - 1.0) * (n - 1.0) / (n - np);
+    *cov = correction * projected * projected.transpose();
+  }
+  if (!cov->allFinite()) {
+    *why = "the robust covariance is not finite";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void ReportCovarianceAndIdentifiability(ceres::Problem* problem, std::vector<double>* theta, const FreeMap& free,
-                                        NodeStates* nodes, int threads, IdentificationSummary* summary) {
+                                        NodeStates* nodes, int threads, const FitData& data, double cluster_length,
+                                        IdentificationSummary* summary) {
   const int nfree = static_cast<int>(free.index.size());
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
@@ -33,7 +166,22 @@ void ReportCovarianceAndIdentifiability(ceres::Problem* problem, std::vector<dou
     Eigen::VectorXd s(nfree);
     for (int j = 0; j < nfree; ++j) s[j] = free.scale[static_cast<std::size_t>(j)];
     summary->covariance = s.asDiagonal() * c_theta * s.asDiagonal() * summary->residual_variance;
+    summary->covariance_classic = summary->covariance;
     summary->covariance_ok = true;
+    summary->covariance_kind = "classic (residuals independent)";
+    Eigen::MatrixXd robust;
+    std::string why;
+    if (cluster_length > 0) {
+      if (RobustCovariance(problem, theta, free, nodes, threads, data, cluster_length, &robust, &summary->clusters,
+                           &why)) {
+        summary->covariance = s.asDiagonal() * robust * s.asDiagonal();
+        summary->covariance_kind = "cluster-robust (" + std::to_string(summary->clusters) + " clusters: time blocks of " +
+                                   FormatDouble(cluster_length) + " s)";
+      } else {
+        summary->notes.push_back("robust covariance not computed (" + why + "): the standard errors are the classic "
+                                 "ones, which take the residuals as independent");
+      }
+    }
     summary->correlation.resize(nfree, nfree);
     for (int a = 0; a < nfree; ++a) {
       for (int b = 0; b < nfree; ++b) {
@@ -42,6 +190,7 @@ void ReportCovarianceAndIdentifiability(ceres::Problem* problem, std::vector<dou
       }
       auto& e = summary->coefficients[static_cast<std::size_t>(a)];
       e.std_error = std::sqrt(summary->covariance(a, a));
+      e.std_error_classic = std::sqrt(summary->covariance_classic(a, a));
       if (e.prior) e.posterior_prior_ratio = e.std_error / e.prior->sigma;
     }
   } else {

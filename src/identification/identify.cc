@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 
 #include "fit_problem.h"
 #include "shipfit/core/angles.h"
@@ -15,6 +19,8 @@
 namespace shipfit {
 
 using internal::FitData;
+using internal::NodeSamples;
+using internal::NodeStates;
 using internal::FitSolution;
 using internal::FitState;
 using internal::FreeMap;
@@ -246,6 +252,153 @@ void ReportCoefficients(const FitConfig& config, const FreeMap& free, const std:
 
 }  // namespace
 
+bool SubsetSelectionOptions::IsValid(std::string* why) const {
+  if (!(collinearity_threshold >= 1) || !std::isfinite(collinearity_threshold)) {
+    *why = "the collinearity threshold must be at least 1";
+    return false;
+  }
+  if (!(min_relative_sensitivity >= 0 && min_relative_sensitivity < 1)) {
+    *why = "the relative sensitivity threshold must lie in [0, 1)";
+    return false;
+  }
+  return true;
+}
+
+Json SubsetSelection::ToJson() const {
+  Json ranking = Json::Array();
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    ranking.Push(Json::Object().Set("name", candidates[j]).Set("sensitivity", sensitivity[j]));
+  }
+  Json by_size = Json::Array();
+  for (std::size_t k = 0; k < collinearity.size(); ++k) {
+    by_size.Push(Json::Object()
+                     .Set("size", static_cast<int>(k + 1))
+                     .Set("added", order[k])
+                     .Set("collinearity_index", std::isfinite(collinearity[k]) ? Json(collinearity[k]) : Json()));
+  }
+  Json chosen_json = Json::Array();
+  for (const std::string& c : chosen) chosen_json.Push(c);
+  return Json::Object()
+      .Set("method", "scaled sensitivity, column-pivoted QR, collinearity index (Brun, Reichert & Kunsch 2001)")
+      .Set("threshold", threshold)
+      .Set("ranking", ranking)
+      .Set("subsets", by_size)
+      .Set("chosen", chosen_json);
+}
+
+std::string SubsetSelection::Explain() const {
+  std::string out = "identifiable subset (collinearity index <= " + FormatDouble(threshold) + "):\n";
+  char buf[200];
+  std::vector<std::size_t> by_sensitivity(candidates.size());
+  for (std::size_t j = 0; j < by_sensitivity.size(); ++j) by_sensitivity[j] = j;
+  std::sort(by_sensitivity.begin(), by_sensitivity.end(),
+            [&](std::size_t a, std::size_t b) { return sensitivity[a] > sensitivity[b]; });
+  out += "  sensitivity ranking:";
+  for (std::size_t j : by_sensitivity) {
+    std::snprintf(buf, sizeof(buf), " %s %.3g", candidates[j].c_str(), sensitivity[j]);
+    out += buf;
+  }
+  out += "\n  size  added       collinearity index\n";
+  for (std::size_t k = 0; k < collinearity.size(); ++k) {
+    std::snprintf(buf, sizeof(buf), "  %4zu  %-10s  %10.3g%s\n", k + 1, order[k].c_str(), collinearity[k],
+                  k + 1 == chosen.size() ? "   <- chosen" : "");
+    out += buf;
+  }
+  out += "  chosen:";
+  for (const std::string& c : chosen) out += " " + c;
+  return out + "\n";
+}
+
+void SelectIdentifiableSubset(const Model& model, const std::vector<Trial>& trials,
+                              const std::vector<std::string>& candidates, const std::vector<double>& parameters,
+                              const IdentificationOptions& options, const SubsetSelectionOptions& selection,
+                              SubsetSelection* result) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("fit options: " + why);
+  if (!selection.IsValid(&why)) throw InputError("subset selection: " + why);
+  if (trials.empty()) throw InputError("no trial to fit");
+  if (candidates.empty()) throw InputError("--free auto: no candidate coefficient");
+  *result = SubsetSelection();
+  result->candidates = candidates;
+  result->threshold = selection.collinearity_threshold;
+  FitConfig config;
+  config.free = candidates;
+  IdentificationOptions single = options;
+  single.shooting = ShootingType::kSingle;
+  FitData data;
+  data.model = &model;
+  data.config = &config;
+  data.options = &single;
+  data.base = &parameters;
+  data.free = BuildFreeMap(model, config, parameters);
+  IdentificationSummary scratch;
+  PrepareTrials(trials, &data, &scratch);
+  StartStates(trials, &data);
+  const int m = data.free.size();
+  std::vector<double> theta(static_cast<std::size_t>(m));
+  for (int j = 0; j < m; ++j) {
+    const std::size_t jj = static_cast<std::size_t>(j);
+    theta[jj] = parameters[static_cast<std::size_t>(data.free.index[jj])] / data.free.scale[jj];
+  }
+  NodeStates nodes(trials.size());
+  NodeSamples node_samples(trials.size());
+  std::unique_ptr<ceres::Problem> problem = internal::BuildFitProblem(&data, false, &theta, &nodes, &node_samples);
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks = {theta.data()};
+  eo.num_threads = options.threads;
+  ceres::CRSMatrix crs;
+  double cost = 0.0;
+  if (!problem->Evaluate(eo, &cost, nullptr, nullptr, &crs)) {
+    throw InputError("--free auto: the trials do not simulate with the start values (the sensitivities cannot be "
+                     "evaluated)");
+  }
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, m);
+  for (int row = 0; row < crs.num_rows; ++row) {
+    for (int k = crs.rows[static_cast<std::size_t>(row)]; k < crs.rows[static_cast<std::size_t>(row) + 1]; ++k) {
+      j(row, crs.cols[static_cast<std::size_t>(k)]) = crs.values[static_cast<std::size_t>(k)];
+    }
+  }
+  // d r / d theta_j = d r / d p_j s_j: with s_j = |p_j| the scaled sensitivity.
+  const double rows = std::max(1, crs.num_rows);
+  double largest = 0.0;
+  for (int c = 0; c < m; ++c) {
+    result->sensitivity.push_back(j.col(c).norm() / std::sqrt(rows));
+    largest = std::max(largest, result->sensitivity.back());
+  }
+  std::vector<int> kept;
+  for (int c = 0; c < m; ++c) {
+    if (result->sensitivity[static_cast<std::size_t>(c)] > selection.min_relative_sensitivity * largest) kept.push_back(c);
+  }
+  if (kept.empty()) throw InputError("--free auto: no candidate changes the simulated trials");
+  // The pivoted QR of the scaled Jacobian orders the columns by what each adds that the earlier ones do not
+  // explain; the collinearity index is computed on the columns normalised to unit length.
+  Eigen::MatrixXd scaled(crs.num_rows, static_cast<Eigen::Index>(kept.size()));
+  Eigen::MatrixXd s(crs.num_rows, static_cast<Eigen::Index>(kept.size()));
+  for (std::size_t c = 0; c < kept.size(); ++c) {
+    scaled.col(static_cast<Eigen::Index>(c)) = j.col(kept[c]);
+    s.col(static_cast<Eigen::Index>(c)) = j.col(kept[c]) / j.col(kept[c]).norm();
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(scaled);
+  const auto& perm = qr.colsPermutation().indices();
+  Eigen::MatrixXd prefix(crs.num_rows, 0);
+  bool stopped = false;
+  for (Eigen::Index k = 0; k < perm.size(); ++k) {
+    const int c = kept[static_cast<std::size_t>(perm[k])];
+    result->order.push_back(candidates[static_cast<std::size_t>(c)]);
+    prefix.conservativeResize(Eigen::NoChange, k + 1);
+    prefix.col(k) = s.col(perm[k]);
+    const Eigen::MatrixXd gram = prefix.transpose() * prefix;
+    const double lambda_min = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(gram, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    const double gamma = lambda_min > 0 ? 1.0 / std::sqrt(lambda_min) : std::numeric_limits<double>::infinity();
+    result->collinearity.push_back(gamma);
+    if (!stopped && gamma <= selection.collinearity_threshold) {
+      result->chosen.push_back(result->order.back());
+    } else {
+      stopped = true;
+    }
+  }
+}
+
 bool Identify(const Model& model, const std::vector<Trial>& trials, const FitConfig& config,
               const IdentificationOptions& options, std::vector<double>* parameters,
               IdentificationSummary* summary) {
@@ -289,7 +442,7 @@ bool Identify(const Model& model, const std::vector<Trial>& trials, const FitCon
   ReportCoefficients(config, free, start_parameters, *parameters, summary);
   if (nfree > 0 && summary->usable) {
     internal::ReportCovarianceAndIdentifiability(solution.problem.get(), &theta, free, &solution.nodes,
-                                                 options.threads, summary);
+                                                 options.threads, data, options.cluster_length, summary);
   }
   for (std::size_t k = 0; k < trials.size(); ++k) {
     summary->trials.push_back(internal::ReportTrial(model, trials[k].file, data.samples[k], solution.nodes[k][0],

@@ -76,6 +76,10 @@ bool IdentificationOptions::IsValid(std::string* why) const {
     *why = "the envelope factors must not be negative";
     return false;
   }
+  if (!(cluster_length >= 0) || !std::isfinite(cluster_length)) {
+    *why = "the cluster length of the robust covariance must be a non-negative number of seconds";
+    return false;
+  }
   for (double s : {sigmas.x, sigmas.y, sigmas.psi_deg, sigmas.u, sigmas.v, sigmas.r_degps}) {
     if (!(s > 0) || !std::isfinite(s)) {
       *why = "every channel sigma must be positive";

@@ -212,6 +212,29 @@ std::vector<std::string> SelectFreeCoefficients(const CoefficientSet& set, const
   return free;
 }
 
+bool IsAutoFree(const std::string& free) {
+  const std::string mode = Trim(free);
+  return mode == "auto" || mode.rfind("auto:", 0) == 0;
+}
+
+std::vector<std::string> AutoCandidates(const CoefficientSet& set, const std::string& free, const std::string& fixed) {
+  const std::string mode = Trim(free);
+  std::vector<std::string> out;
+  if (mode.rfind("auto:", 0) == 0) {
+    out = SelectFreeCoefficients(set, mode.substr(5), fixed);
+  } else {
+    for (const Coefficient& c : set.coefficients) {
+      if (c.value() != 0.0) out.push_back(c.name);
+    }
+    for (const std::string& name : SplitNames(fixed)) {
+      if (set.Find(name) == nullptr) throw InputError("--fixed: coefficient '" + name + "' is not in the set");
+      out.erase(std::remove(out.begin(), out.end(), name), out.end());
+    }
+  }
+  if (out.empty()) throw InputError("--free auto: no candidate coefficient (every value is zero or fixed)");
+  return out;
+}
+
 FitConfig MakeFitConfig(const Model& model, const CoefficientSet& set, const FitSetupOptions& setup) {
   FitConfig config;
   config.free = SelectFreeCoefficients(set, setup.free, setup.fixed, setup.where);
@@ -238,11 +261,27 @@ void RunFitWorkflow(const Database& database, const std::string& ship_id, const 
   const std::shared_ptr<const Model> model_ptr = BuildModel(ship, set, ModelOptions());
   const Model& model = *model_ptr;
 
-  result->config = MakeFitConfig(model, set, options.setup);
   IdentificationOptions identification = options.identification;
   ApplyFitSetup(options.setup, &identification);
   std::string why;
   if (!identification.IsValid(&why)) throw InputError(why);
+  FitSetupOptions setup = options.setup;
+  if (IsAutoFree(setup.free)) {
+    // The identifiable subset of the candidates at the database's values; the rest stay at them.
+    SubsetSelectionOptions selection;
+    selection.collinearity_threshold = setup.collinearity;
+    const std::vector<std::string> candidates = AutoCandidates(set, setup.free, setup.fixed);
+    SelectIdentifiableSubset(model, trials, candidates, model.parameters(), identification, selection,
+                             &result->selection);
+    result->automatic = true;
+    setup.free.clear();
+    for (const std::string& name : result->selection.chosen) setup.free += (setup.free.empty() ? "" : ",") + name;
+    setup.fixed.clear();
+    if (options.log) {
+      options.log("free (auto, collinearity index <= " + FormatDouble(setup.collinearity) + "): " + setup.free);
+    }
+  }
+  result->config = MakeFitConfig(model, set, setup);
   if (options.setup.start != "database" && options.setup.start != "regression") {
     throw InputError("--start: '" + options.setup.start + "' is not database or regression");
   }
@@ -261,6 +300,7 @@ void RunFitWorkflow(const Database& database, const std::string& ship_id, const 
   result->report = FitReport(model, ship, set, trials, identification, options.command, result->start_note,
                              result->summary);
   AddBoundsReport(model, result->config, options.setup.default_bounds, result->summary, &result->report);
+  if (result->automatic) result->report.Set("selection", result->selection.ToJson());
   result->fitted = FittedCoefficients(model, result->summary);
   WriteBackOptions write_back = options.write_back;
   if (write_back.source.empty()) {

@@ -25,6 +25,7 @@ Json CoefficientsJson(const Model& model, const IdentificationSummary& summary) 
     Json c = Json::Object();
     c.Set("name", e.name).Set("start", stored[k].start).Set("value", stored[k].value);
     c.Set("std_error", e.std_error >= 0 ? Json(e.std_error) : Json());
+    c.Set("std_error_classic", e.std_error_classic >= 0 ? Json(e.std_error_classic) : Json());
     c.Set("relative_change", e.start != 0 ? Json((e.value - e.start) / e.start) : Json());
     c.Set("relative_std_error", e.std_error >= 0 && e.value != 0 ? Json(e.std_error / std::abs(e.value)) : Json());
     c.Set("at_bound", e.at_bound);
@@ -127,6 +128,8 @@ Json FitReport(const Model& model, const Ship& ship, const CoefficientSet& set, 
   report.Set("correlation", CorrelationJson(model, summary));
   report.Set("covariance_ok", summary.covariance_ok);
   report.Set("condition_number", summary.condition_number);
+  // Which covariance std_error, the correlations, the write-back, uncertainty and the report use.
+  report.Set("std_error_kind", summary.covariance_kind.empty() ? Json() : Json(summary.covariance_kind));
   const Eigen::VectorXd& singular = summary.singular_values;
   const std::vector<double> sv(singular.data(), singular.data() + singular.size());
   report.Set("singular_values", Json(sv));

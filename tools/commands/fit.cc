@@ -28,8 +28,15 @@ void RegisterFit(CLI::App* cmd, FitArgs* args) {
   RegisterTrialOption(cmd, &args->trials, trial);
   cmd->add_option("--free", args->free,
                   "Coefficients to fit: NAME,NAME,... | linear | nonlinear | missing (not published; their "
-                  "estimates become priors: sigma = std_error, else --prior-sigma, else 30 %)")
+                  "estimates become priors: sigma = std_error, else --prior-sigma, else 30 %) | auto[:NAME,...] "
+                  "(the identifiable subset of the candidates, default every non-zero coefficient: ranked by "
+                  "scaled sensitivity, ordered by pivoted QR, kept while the collinearity index <= --collinearity)")
       ->required();
+  cmd->add_option("--collinearity", args->collinearity,
+                  "--free auto: the largest collinearity index of the chosen subset (default 15)")
+      ->check(NumberRange(1.0, 1e6, false, ""));
+  cmd->add_flag("--explain", args->explain, "--free auto: print the sensitivity ranking, the index per subset size "
+                                             "and the chosen set");
   cmd->add_option("--fixed", args->fixed, "Coefficients to keep fixed (removed from --free)");
   cmd->add_option("--bound", args->bounds,
                   "NAME=LO:HI in the set's own convention (repeatable); narrows the coefficient's physical range");
@@ -121,6 +128,7 @@ FitSetupOptions MakeSetup(const FitArgs& args, const std::string& ship_id, const
   setup.fixed = args.fixed;
   setup.bounds = args.bounds;
   setup.default_bounds = !args.no_default_bounds;
+  setup.collinearity = args.collinearity;
   setup.prior_sigma = args.prior_sigma;
   setup.priors = args.priors;
   setup.loss = args.loss;
@@ -186,7 +194,11 @@ int RunFit(const FitArgs& args) {
   {
     // The setup's errors come before those of the other options and of the trials, as always.
     IdentificationOptions scratch;
-    MakeFitConfig(*BuildModel(ship, set, ModelOptions()), set, options.setup);
+    if (IsAutoFree(options.setup.free)) {
+      AutoCandidates(set, options.setup.free, options.setup.fixed);
+    } else {
+      MakeFitConfig(*BuildModel(ship, set, ModelOptions()), set, options.setup);
+    }
     ApplyFitSetup(options.setup, &scratch);
   }
   options.identification = MakeIdentificationOptions(args);
@@ -200,6 +212,7 @@ int RunFit(const FitArgs& args) {
   for (const std::string& file : args.trials) trials.push_back(PrepareTrial(file, ReadTrajectoryCsv(file)));
   FitWorkflowResult result;
   RunFitWorkflow(db, ship.id, set.name, trials, options, &result);
+  if (result.automatic && args.explain) std::printf("%s", result.selection.Explain().c_str());
   PrintSummary(result);
 
   if (!args.report.empty()) WriteFileAtomically(args.report, result.report.Dump());

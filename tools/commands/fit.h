@@ -19,6 +19,8 @@ struct FitArgs : ShipArgs, ThreadsArgs {
   std::string fixed;
   std::vector<std::string> bounds;
   bool no_default_bounds = false;
+  double collinearity = 15.0;
+  bool explain = false;
   double prior_sigma = 0.0;
   std::vector<std::string> priors;
   std::string loss = "none";

@@ -156,6 +156,11 @@ struct IdentificationOptions {
   double envelope_speed = 2.0;
   double envelope_yaw = 3.0;
   double continuity_factor = 1.0; // continuity sigma = factor * measurement sigma of each state
+  // The standard errors: the cluster-robust (sandwich) covariance with each trial's time blocks of this
+  // many seconds as clusters (residuals of a record sampled at 10 Hz are correlated over seconds; the
+  // classic covariance then understates the errors many times); 0 = the classic covariance only
+  // (docs/identification.md, "Honest standard errors").
+  double cluster_length = 10.0;   // [s]
   double initial_state_factor = 1.0;  // initial-state prior sigma = factor * measurement sigma
   LossType loss = LossType::kNone;
   double loss_scale = 1.0;
@@ -190,7 +195,8 @@ struct CoefficientEstimate {
   int index = -1;           // into the model's parameters
   double start = 0.0;       // internal convention
   double value = 0.0;
-  double std_error = -1.0;  // < 0: not available
+  double std_error = -1.0;  // < 0: not available; the cluster-robust one when computed, else the classic
+  double std_error_classic = -1.0;  // from sigma^2 (J^T J)^-1, the residuals taken as independent
   bool at_bound = false;
   std::optional<Prior> prior;
   double posterior_prior_ratio = -1.0;
@@ -223,7 +229,11 @@ struct IdentificationSummary {
   double residual_variance = 1.0;  // 2 final_cost / (m - n)
   std::vector<CoefficientEstimate> coefficients;
   bool covariance_ok = false;
-  Eigen::MatrixXd covariance;   // internal units, free coefficients
+  Eigen::MatrixXd covariance;   // internal units, free coefficients: the one used downstream (robust when computed)
+  Eigen::MatrixXd covariance_classic;
+  // "cluster-robust (N clusters: time blocks of S s)" or "classic (residuals independent)".
+  std::string covariance_kind;
+  int clusters = 0;
   Eigen::MatrixXd correlation;
   double condition_number = -1.0;  // of the column-scaled Jacobian
   Eigen::VectorXd singular_values;
@@ -251,6 +261,35 @@ struct Trial {
 // Validates a trial (t strictly increasing, delta present, at least one measured channel) and
 // unwraps its heading. @throws InputError naming the file.
 Trial PrepareTrial(const std::string& file, Trajectory data);
+
+// Identifiable subsets (Brun, Reichert & Kunsch 2001, Water Resour. Res. 37(4)): the candidates ranked by
+// their scaled trajectory sensitivity (the RMS over the residuals of d r / d p_j |p_j|, residuals whitened by
+// the measurement sigmas, at the start values and the trials' start states), ordered by column-pivoted QR of
+// that Jacobian, and the largest prefix whose collinearity index gamma_k = 1 / sqrt(lambda_min(S^T S)) (S: the
+// prefix's columns normalised to unit length) stays at or below the threshold.
+struct SubsetSelectionOptions {
+  double collinearity_threshold = 15.0;
+  // A candidate whose sensitivity is below this fraction of the largest is not identifiable: left out.
+  double min_relative_sensitivity = 1e-3;
+  bool IsValid(std::string* why) const;
+};
+
+struct SubsetSelection {
+  std::vector<std::string> candidates;
+  std::vector<double> sensitivity;   // per candidate
+  std::vector<std::string> order;    // column-pivoted QR order (the insensitive ones left out)
+  std::vector<double> collinearity;  // gamma of the first k of `order`, k = 1, 2, ...
+  std::vector<std::string> chosen;   // the largest prefix of `order` with gamma <= threshold
+  double threshold = 15.0;
+  Json ToJson() const;                // FIT.json "selection"
+  std::string Explain() const;        // the ranking, the index per subset size and the choice, as text
+};
+
+// @throws InputError as Identify() for candidates or trials that cannot be evaluated.
+void SelectIdentifiableSubset(const Model& model, const std::vector<Trial>& trials,
+                              const std::vector<std::string>& candidates, const std::vector<double>& parameters,
+                              const IdentificationOptions& options, const SubsetSelectionOptions& selection,
+                              SubsetSelection* result);
 
 // Runs the fit. `parameters` holds the start values (internal convention) on entry and the fitted
 // ones on exit, also when the fit did not converge (the caller decides whether to keep them).

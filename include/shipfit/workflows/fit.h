@@ -36,7 +36,8 @@ constexpr EnumEntry<FreePreset> kFreePresetTable[] = {{FreePreset::kLinear, "lin
 
 // The fit's settings as text, exactly as `shipfit fit` takes them (docs/identification.md).
 struct FitSetupOptions {
-  std::string free;                  // NAME,NAME,... | linear | nonlinear | missing
+  std::string free;                  // NAME,NAME,... | linear | nonlinear | missing | auto[:NAME,NAME,...]
+  double collinearity = 15.0;        // --free auto: the collinearity-index threshold of the subset
   std::string fixed;                 // NAME,... removed from the free set
   std::vector<std::string> bounds;   // NAME=LO:HI in the set's own convention (narrows a physical range)
   // The family's physical ranges (PhysicalRangeOf) as bounds on the free coefficients (--no-default-bounds: off).
@@ -90,7 +91,14 @@ struct FitWorkflowResult {
   std::string start_note;                  // "database values" | "equation-error regression (...)"
   Database database;                       // the input database with the fitted values written back
   Json report;                             // FIT.json
+  bool automatic = false;                  // --free auto: `selection` says how the free set was chosen
+  SubsetSelection selection;
 };
+
+// The candidates of --free auto[:LIST]: the listed names, else every coefficient of the set with a non-zero
+// value. @throws InputError naming an unknown name.
+std::vector<std::string> AutoCandidates(const CoefficientSet& set, const std::string& free, const std::string& fixed);
+bool IsAutoFree(const std::string& free);
 
 // Runs the whole fit: setup, optional regression start, Identify(), FIT.json and the write-back into
 // a copy of `database` (also when the fit did not converge: the caller decides whether to keep it).
