@@ -2,6 +2,7 @@
 
 #include "commands/characteristics.h"
 #include "commands/check.h"
+#include "commands/crossval.h"
 #include "commands/fill.h"
 #include "commands/fit.h"
 #include "commands/gci.h"
@@ -28,6 +29,10 @@ const std::vector<Command>& Commands() {
                              RunCheck),
       MakeCommand<FitArgs>("fit", "Fit hydrodynamic derivatives to measured trials and write them back", RegisterFit,
                            RunFit),
+      MakeCommand<CrossvalArgs>("crossval",
+                                "Cross-validate a fit: fit to all but the held-out trials, predict their windows with "
+                                "the start and the fitted model, fold by fold",
+                                RegisterCrossval, RunCrossval),
       MakeCommand<GciArgs>("gci",
                            "Numerical uncertainty of three solutions: convergence ratio R, observed order p, "
                            "Richardson extrapolation, GCI (Roache; Celik et al. 2008) and the ITTC 7.5-03-01-01 "

@@ -17,7 +17,7 @@
 
 namespace shipfit::tools {
 
-void RegisterFit(CLI::App* cmd, FitArgs* args) {
+void RegisterFitSetupOptions(CLI::App* cmd, FitArgs* args) {
   ShipOptions ship;
   ship.set_help = "Coefficient set to start from (default: the ship's first set)";
   ship.drift_correction = false;
@@ -64,10 +64,6 @@ void RegisterFit(CLI::App* cmd, FitArgs* args) {
   threads.min = 1;  // 0 has always been refused here
   threads.note = "1 gives the same last digits on every machine";
   RegisterThreadsOption(cmd, args, threads);
-  cmd->add_option("--out", args->out, "Tuned database to write (the whole database, fitted values marked)");
-  cmd->add_flag("--in-place", args->in_place, "Rewrite the input database atomically (keeps FILE.bak)");
-  cmd->add_flag("--write-anyway", args->write_anyway, "Write the database even if the fit did not converge");
-  cmd->add_option("--report", args->report, "FIT.json report to write");
   cmd->add_flag("--quiet", args->quiet, "No per-iteration progress on stderr");
   RegisterInputOptions(cmd, &args->inputs);
   cmd->add_option("--initial-state", args->initial_state,
@@ -85,6 +81,18 @@ void RegisterFit(CLI::App* cmd, FitArgs* args) {
   cmd->add_option("--reference-speed", args->reference_speed,
                   "Approach speed U0 of an Abkowitz expansion for every trial in m/s (default: the particular U0, "
                   "scaled by n / n0 when the ship states n0)");
+  cmd->add_option("--clusters", args->clusters,
+                  "Standard errors: the cluster-robust covariance with time blocks of S seconds of each trial as "
+                  "clusters (default 10; 0 = only the classic covariance, which takes the residuals as independent)")
+      ->check(NumberRange(0.0, 1e5, false, "s"));
+}
+
+void RegisterFit(CLI::App* cmd, FitArgs* args) {
+  RegisterFitSetupOptions(cmd, args);
+  cmd->add_option("--out", args->out, "Tuned database to write (the whole database, fitted values marked)");
+  cmd->add_flag("--in-place", args->in_place, "Rewrite the input database atomically (keeps FILE.bak)");
+  cmd->add_flag("--write-anyway", args->write_anyway, "Write the database even if the fit did not converge");
+  cmd->add_option("--report", args->report, "FIT.json report to write");
   cmd->footer(
       "Example:\n  shipfit fit --ship coefficients/mariner.xml --trial trials/mariner/turn35.csv "
       "--trial trials/mariner/zigzag20.csv --free Yv,Yr,Nv,Nr,Yd,Nd --out tuned.xml --report fit.json");
@@ -97,6 +105,8 @@ std::string Format(const char* fmt, double v) {
   std::snprintf(buf, sizeof(buf), fmt, v);
   return buf;
 }
+
+}  // namespace
 
 // The identification settings of the command line, checked in the order the command has always
 // checked them (after the fit setup, before the trials are read).
@@ -119,6 +129,7 @@ IdentificationOptions MakeIdentificationOptions(const FitArgs& args) {
     options.reference = ReferenceSpeedSource::kGiven;
     options.reference_speed = args.reference_speed;
   }
+  options.cluster_length = args.clusters;
   return options;
 }
 
@@ -138,6 +149,8 @@ FitSetupOptions MakeSetup(const FitArgs& args, const std::string& ship_id, const
   setup.where = " of ship '" + ship_id + "' (" + file + ")";
   return setup;
 }
+
+namespace {
 
 void PrintSummary(const FitWorkflowResult& result) {
   const IdentificationSummary& summary = result.summary;

@@ -9,6 +9,8 @@
 #include "commands/options.h"
 
 #include "commands/common.h"
+#include "shipfit/identification/identify.h"
+#include "shipfit/workflows/fit.h"
 
 namespace shipfit::tools {
 
@@ -39,7 +41,13 @@ struct FitArgs : ShipArgs, ThreadsArgs {
   std::string initial_sigma;
   double step = 1.0;
   double reference_speed = 0.0;  // Abkowitz approach speed for every trial; 0 = the set's U0 (or U0 n / n0)
+  double clusters = 10.0;        // [s] robust covariance time blocks; 0 = classic only
 };
+
+// The fit's setup and identification options (everything but the outputs), shared with `crossval`.
+void RegisterFitSetupOptions(CLI::App* cmd, FitArgs* args);
+IdentificationOptions MakeIdentificationOptions(const FitArgs& args);
+FitSetupOptions MakeSetup(const FitArgs& args, const std::string& ship_id, const std::string& file);
 
 // Adds the options of the subcommand the command table created (commands/command.h) to `cmd`,
 // bound to *args (which must outlive parsing).
