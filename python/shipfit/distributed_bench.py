@@ -18,7 +18,6 @@ import sys
 import time
 from typing import Any, Dict, List
 
-import shipfit
 import shipfit.distributed as sd
 
 
