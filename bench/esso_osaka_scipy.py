@@ -736,6 +736,190 @@ def cmd_generate(outdir, check=True):
 
 
 # --------------------------------------------------------------------------------------------
+# Campaign: nine noisy free-running records with an unmodelled rudder offset (``campaign``)
+# --------------------------------------------------------------------------------------------
+CAMPAIGN_OFFSET_DEG = 1.0          # actual rudder = recorded rudder + this (a rudder zero offset)
+CAMPAIGN_RATE_DEGPS = 20.0         # rudder rate of the model (rudder_rate_max_degps of the ship)
+CAMPAIGN_EXECUTE_S = 5.0           # steady approach before the execute
+CAMPAIGN_AR1 = 0.95                # AR(1) correlation between 0.1 s samples
+# Marginal standard deviations of the AR(1) noise, in the file's units (m, deg, m/s, deg/s).
+CAMPAIGN_SIGMA = {"x": 0.05, "y": 0.05, "psi": 0.3, "u": 0.005, "v": 0.005, "r": 0.1}
+CAMPAIGN_SEED = 20260622
+CAMPAIGN_RTOL = 1e-10              # DOP853 per 0.1 s sample (far below the noise)
+CAMPAIGN_ATOL_FACTOR = 1e-11
+
+# name, kind, rudder angle A (deg, signed: + = starboard first), check heading (zigzag), n (rps),
+# duration (s). All ahead at constant revolutions (n = 8..10 rps).
+CAMPAIGN_RECORDS = (
+    ("turn+35", "turn", 35.0, None, 8.0, 125.0),
+    ("turn-35", "turn", -35.0, None, 9.5, 125.0),
+    ("turn+20", "turn", 20.0, None, 9.0, 125.0),
+    ("turn-20", "turn", -20.0, None, 8.5, 125.0),
+    ("zigzag+10", "zigzag", 10.0, 10.0, 10.0, 150.0),
+    ("zigzag-10", "zigzag", -10.0, 10.0, 8.0, 150.0),
+    ("zigzag+20", "zigzag", 20.0, 20.0, 9.0, 150.0),
+    ("zigzag-20", "zigzag", -20.0, 20.0, 10.0, 125.0),
+    ("random", "random", 25.0, None, 8.5, 150.0),
+)
+
+
+def _random_rudder_commands(t, rng, amplitude):
+    """Pseudo-random helm orders: levels uniform in [-amplitude, amplitude] deg (rounded to 0.5 deg),
+    each held 4-12 s, the first order at the execute; 0 before."""
+    cmd = np.zeros_like(t)
+    tk = CAMPAIGN_EXECUTE_S
+    while tk < t[-1]:
+        hold = rng.uniform(4.0, 12.0)
+        level = round(2.0 * rng.uniform(-amplitude, amplitude)) / 2.0
+        cmd[(t > tk - 1e-9) & (t < tk + hold - 1e-9)] = level
+        tk = round(tk + hold, 1)
+    return cmd
+
+
+def campaign_spec(name, kind, angle, check, n_rps, duration, rng):
+    """(t, n table, controller, info) of one record. The controller is the helm: a commanded rudder
+    (turn: 0 -> angle at the execute; zigzag: +-angle switched when the simulated heading change from
+    the execute reaches the check; random: the order table), followed by the rudder at the rate
+    CAMPAIGN_RATE_DEGPS. It writes the ACTUAL rudder (recorded + CAMPAIGN_OFFSET_DEG) of sample k + 1
+    from the state at sample k, so the inputs between samples are linear (a rate-limited ramp)."""
+    t = _times(duration)
+    n = np.full_like(t, n_rps)
+    k_exec = int(round(CAMPAIGN_EXECUTE_S / DT))
+    step = CAMPAIGN_RATE_DEGPS * DT
+    info = {"kind": kind, "n_rps": n_rps, "duration_s": duration,
+            "execute_time_s": CAMPAIGN_EXECUTE_S, "rudder_deg": angle}
+    orders = _random_rudder_commands(t, rng, angle) if kind == "random" else None
+    state = {"cmd": 0.0, "psi_exec": None, "switches": []}
+
+    def controller(k, s, delta_act):
+        psi = math.degrees(s[5])
+        if k == k_exec:
+            state["psi_exec"] = psi
+        if kind == "random":
+            state["cmd"] = orders[k]
+        elif k >= k_exec:
+            if kind == "turn":
+                state["cmd"] = angle
+            else:                                   # zigzag
+                dpsi = psi - state["psi_exec"]
+                if k == k_exec:
+                    state["cmd"] = angle
+                elif state["cmd"] > 0.0 and dpsi >= check:
+                    state["cmd"] = -abs(angle)
+                    state["switches"].append(round(k * DT, 1))
+                elif state["cmd"] < 0.0 and dpsi <= -check:
+                    state["cmd"] = abs(angle)
+                    state["switches"].append(round(k * DT, 1))
+        recorded = delta_act[k] - CAMPAIGN_OFFSET_DEG
+        recorded += min(max(state["cmd"] - recorded, -step), step)
+        delta_act[k + 1] = recorded + CAMPAIGN_OFFSET_DEG
+
+    if kind == "turn":
+        info["manoeuvre"] = "turn:%g" % angle
+    elif kind == "zigzag":
+        info["manoeuvre"] = "zigzag:%g/%g" % (angle, check)
+    else:
+        info["manoeuvre"] = None
+        info["orders"] = "levels uniform in +-%g deg held 4-12 s" % angle
+    return t, n, controller, state, info
+
+
+def ar1_noise(rng, size, sigma, phi=CAMPAIGN_AR1):
+    """Stationary AR(1) series of marginal standard deviation sigma: e_0 ~ N(0, sigma^2),
+    e_k = phi e_(k-1) + sqrt(1 - phi^2) sigma w_k."""
+    w = rng.standard_normal(size)
+    e = np.empty(size)
+    e[0] = sigma * w[0]
+    c = math.sqrt(1.0 - phi * phi) * sigma
+    for k in range(1, size):
+        e[k] = phi * e[k - 1] + c * w[k]
+    return e
+
+
+def write_campaign_trial(path, name, info, t, meas, delta_rec, n):
+    with open(path, "w") as fh:
+        fh.write("# ship: %s\n" % SHIP_ID)
+        fh.write("# source: bench/esso_osaka_scipy.py campaign: SYNTHETIC record of the harbour MMG model "
+                 "(docs/harbour.md, coefficients/esso-osaka.xml), not measured data\n")
+        fh.write("# run: %s, n = %g rps constant, steady approach at u = %.6f m/s\n"
+                 % (name, info["n_rps"], info["u_approach_mps"]))
+        fh.write("# unmodelled: actual rudder = delta_deg + %.1f deg (a rudder zero offset the file does "
+                 "not show)\n" % CAMPAIGN_OFFSET_DEG)
+        fh.write("# noise: AR(1) correlation %.2f per 0.1 s, sigma x=%g,y=%g m, psi=%g deg, u=%g,v=%g "
+                 "m/s, r=%g deg/s; delta_deg and n_rps exact\n"
+                 % ((CAMPAIGN_AR1,) + tuple(CAMPAIGN_SIGMA[c] for c in ("x", "y", "psi", "u", "v", "r"))))
+        fh.write("# integrator: scipy DOP853 rtol %g atol %g*[U0,U0,U0/L,L,L,1] per 0.1 s sample, "
+                 "inputs linear between samples; calm air (the air of the ship's own motion acts)\n"
+                 % (CAMPAIGN_RTOL, CAMPAIGN_ATOL_FACTOR))
+        if info["manoeuvre"]:
+            fh.write("# manoeuvre: %s\n" % info["manoeuvre"])
+        fh.write("# execute_time_s: %.1f\n" % info["execute_time_s"])
+        fh.write("t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,delta_deg,n_rps\n")
+        for k in range(len(t)):
+            x, y, psi, u, v, r = meas[k]
+            fh.write("%.1f,%.6f,%.6f,%.5f,%.6f,%.6f,%.5f,%.2f,%g\n"
+                     % (t[k], x, y, psi, u, v, r, delta_rec[k], n[k]))
+
+
+def cmd_campaign(outdir):
+    os.makedirs(outdir, exist_ok=True)
+    summary = {"generator": "bench/esso_osaka_scipy.py campaign", "ship": SHIP_ID,
+               "model": "harbour MMG (docs/harbour.md), Esso Osaka 3 m EFD set",
+               "rudder_offset_deg": CAMPAIGN_OFFSET_DEG, "rudder_rate_degps": CAMPAIGN_RATE_DEGPS,
+               "noise": {"kind": "AR(1)", "correlation_per_sample": CAMPAIGN_AR1, "sample_s": DT,
+                         "sigma": CAMPAIGN_SIGMA},
+               "seed": CAMPAIGN_SEED, "records": {}}
+    for index, (name, kind, angle, check, n_rps, duration) in enumerate(CAMPAIGN_RECORDS):
+        rng = np.random.default_rng([CAMPAIGN_SEED, index])
+        t, n, controller, helm, info = campaign_spec(name, kind, angle, check, n_rps, duration, rng)
+        u0 = steady_speed(n_rps)
+        info["u_approach_mps"] = u0
+        delta_act = np.full_like(t, CAMPAIGN_OFFSET_DEG)
+        z = np.zeros_like(t)
+        t_start = time.perf_counter()
+        states, delta_act, nfev = run_tables(np.array([u0, 0.0, 0.0, 0.0, 0.0, 0.0]), delta_act, n,
+                                             z, z.copy(), controller, rtol=CAMPAIGN_RTOL,
+                                             atol_factor=CAMPAIGN_ATOL_FACTOR)
+        wall = time.perf_counter() - t_start
+        delta_rec = delta_act - CAMPAIGN_OFFSET_DEG
+        truth = np.column_stack((states[:, 3], states[:, 4], np.degrees(states[:, 5]),
+                                 states[:, 0], states[:, 1], np.degrees(states[:, 2])))
+        noise = np.column_stack([ar1_noise(rng, len(t), CAMPAIGN_SIGMA[c])
+                                 for c in ("x", "y", "psi", "u", "v", "r")])
+        write_campaign_trial(os.path.join(outdir, name + ".csv"), name, info, t, truth + noise,
+                             delta_rec, n)
+        u = states[:, 0]
+        psi_exec = truth[int(round(CAMPAIGN_EXECUTE_S / DT)), 2]
+        info.update({
+            "rows": len(t), "nfev": nfev, "wall_s": round(wall, 2),
+            "u_min_mps": float(u.min()), "u_end_mps": float(u[-1]),
+            "heading_at_execute_deg": float(psi_exec),
+            "heading_end_deg": float(truth[-1, 2]),
+            "max_abs_drift_deg": float(np.degrees(np.max(np.abs(np.arctan2(-states[:, 1], u))))),
+            "max_abs_yaw_rate_degps": float(np.max(np.abs(truth[:, 5]))),
+            "recorded_rudder_range_deg": [float(delta_rec.min()), float(delta_rec.max())],
+            "noise_rms": {c: float(np.sqrt(np.mean(noise[:, i] ** 2)))
+                          for i, c in enumerate(("x", "y", "psi", "u", "v", "r"))},
+        })
+        if kind == "zigzag":
+            info["switch_times_s"] = helm["switches"]
+            dpsi = truth[:, 2] - psi_exec
+            sw = [int(round(s / DT)) for s in helm["switches"]] + [len(t) - 1]
+            peaks = []
+            for a, b in zip(sw[:-1], sw[1:]):
+                seg = dpsi[a:b + 1]
+                peaks.append(float(seg.max() if dpsi[a] > 0 else seg.min()))
+            info["overshoots_deg"] = [round(abs(p) - check, 3) for p in peaks]
+        summary["records"][name] = info
+        print("%-10s %s" % (name, json.dumps({k: info[k] for k in info if k not in ("noise_rms",)})))
+        sys.stdout.flush()
+    with open(os.path.join(outdir, "campaign.json"), "w") as fh:
+        json.dump(summary, fh, indent=2)
+        fh.write("\n")
+    return summary
+
+
+# --------------------------------------------------------------------------------------------
 # Timing and crash-stop characteristics
 # --------------------------------------------------------------------------------------------
 def _timed(fun, y0, t_end, repeat):
@@ -892,9 +1076,14 @@ def main():
     tm = sub.add_parser("time", help="RK45 timings and crash-stop characteristics (JSON)")
     tm.add_argument("--repeat", type=int, default=10, help="timed runs, best taken (default 10)")
     sub.add_parser("selfcheck", help="closed-form integrals and direction facts")
+    c = sub.add_parser("campaign", help="write the nine noisy campaign records (rudder offset, AR(1) "
+                                        "noise) and campaign.json into OUTDIR")
+    c.add_argument("outdir")
     args = parser.parse_args()
     if args.cmd == "generate":
         cmd_generate(args.outdir, check=not args.no_check)
+    elif args.cmd == "campaign":
+        cmd_campaign(args.outdir)
     elif args.cmd == "time":
         if args.repeat < 1:
             parser.error("--repeat must be >= 1")

@@ -355,10 +355,6 @@ def _quantile(sorted_values: Sequence[float], q: float) -> float:
     return sorted_values[lo] + (h - lo) * (sorted_values[hi] - sorted_values[lo])
 
 
-def _finite_or_none(v: Optional[float]) -> Optional[float]:
-    return v if v is not None and math.isfinite(v) else None
-
-
 # ---- crossval ------------------------------------------------------------------------------------
 _PREDICT_SHARED = ("set", "rpm", "wind", "current", "initial_window", "reference_speed")
 
@@ -1072,7 +1068,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             from distributed import Client, LocalCluster
 
             cluster = LocalCluster(n_workers=args.local, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                   dashboard_address=None)
+                                   dashboard_address="127.0.0.1:0")
             client = Client(cluster)
         timing: Dict[str, Any] = {}
         result, ok = _run_job_file(spec, base, client, args.threads, not args.quiet, timing)

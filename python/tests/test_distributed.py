@@ -35,7 +35,7 @@ def _worker_env():
 @pytest.fixture(scope="module")
 def client():
     cluster = distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, host="127.0.0.1",
-                                       dashboard_address=None, silence_logs=logging.ERROR, env=_worker_env())
+                                       dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR, env=_worker_env())
     c = distributed.Client(cluster)
     c.wait_for_workers(2, timeout=60)
     yield c
@@ -48,7 +48,7 @@ def client():
 # column order follows the parameter blocks' heap addresses), so FIT.json's 12 digits differ in
 # the last digit for a few numbers in a thousand; they are compared to 1e-9 relative, all else
 # exactly.
-_COVARIANCE_KEYS = {"std_error", "relative_std_error", "correlation", "posterior_prior_ratio"}
+_COVARIANCE_KEYS = {"std_error", "std_error_classic", "relative_std_error", "correlation", "posterior_prior_ratio"}
 
 
 def _same(a, b, where="", loose=False):

@@ -21,8 +21,58 @@ namespace {
 
 // Largest number of parameters (coefficients and node states) for the dense bread of the robust covariance.
 constexpr int kMaxRobustParameters = 3000;
+// Above this many parameters the classic covariance is computed by sparse QR instead of dense SVD.
+constexpr int kMaxDenseCovarianceParameters = 1000;
 // Up to this many, the jackknife (CR3) form; above it the CR1 form (cheaper, a little optimistic).
 constexpr int kMaxJackknifeParameters = 150;
+
+// CR1 for a large multiple-shooting problem: the coefficients' rows of (J^T J)^-1 from Ceres's sparse QR
+// covariance (blocks theta x every parameter block: the node states are eliminated by the sparse factorisation,
+// at a cost that grows with the number of segments, not its cube), then B (sum_g J_g^T r_g r_g^T J_g) B^T.
+bool SparseRobustCovariance(ceres::Problem* problem, const double* theta, const std::vector<double*>& blocks,
+                            int nfree, int threads, const ceres::CRSMatrix& crs, const std::vector<double>& residuals,
+                            const std::vector<int>& row_cluster, int g_count, Eigen::MatrixXd* cov, int* clusters,
+                            std::string* why) {
+  ceres::Covariance::Options o;
+  o.algorithm_type = ceres::SPARSE_QR;
+  o.num_threads = threads;
+  ceres::Covariance covariance(o);
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (const double* b : blocks) pairs.push_back({theta, b});
+  if (!covariance.Compute(pairs, problem)) {
+    *why = "the sparse covariance could not be computed (rank deficient)";
+    return false;
+  }
+  int np = 0;
+  std::vector<int> offset, size;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    offset.push_back(np);
+    size.push_back(k == 0 ? nfree : kFitStates);
+    np += size.back();
+  }
+  Eigen::MatrixXd bread(nfree, np);
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m(nfree, size[k]);
+    covariance.GetCovarianceBlock(theta, blocks[k], m.data());
+    bread.block(0, offset[k], nfree, size[k]) = m;
+  }
+  Eigen::MatrixXd projected = Eigen::MatrixXd::Zero(nfree, g_count);
+  for (int row = 0; row < crs.num_rows; ++row) {
+    const double res = residuals[static_cast<std::size_t>(row)];
+    const int g = row_cluster[static_cast<std::size_t>(row)];
+    for (int p = crs.rows[static_cast<std::size_t>(row)]; p < crs.rows[static_cast<std::size_t>(row) + 1]; ++p) {
+      projected.col(g) += bread.col(crs.cols[static_cast<std::size_t>(p)]) * (crs.values[static_cast<std::size_t>(p)] * res);
+    }
+  }
+  const double n = static_cast<double>(crs.num_rows), g = static_cast<double>(g_count);
+  if (g_count < 2 || n <= np) {
+    *why = "too few clusters or residuals";
+    return false;
+  }
+  *cov = g / (g - 1.0) * (n - 1.0) / (n - np) * projected * projected.transpose();
+  *clusters = g_count;
+  return cov->allFinite();
+}
 
 // The cluster-robust covariance of the scaled coefficients theta (CR1: G / (G - 1) (N - 1) / (N - P)),
 // (J^T J)^-1 (sum_g J_g^T r_g r_g^T J_g) (J^T J)^-1 over the clusters g: the time blocks of cluster_length
@@ -40,10 +90,6 @@ bool RobustCovariance(ceres::Problem* problem, std::vector<double>* theta, const
   problem->GetResidualBlocks(&eo.residual_blocks);
   eo.num_threads = threads;
   const int np = nfree + kFitStates * (static_cast<int>(eo.parameter_blocks.size()) - 1);
-  if (np > kMaxRobustParameters) {
-    *why = "too many node states for the dense robust covariance (" + std::to_string(np) + " parameters)";
-    return false;
-  }
   ceres::CRSMatrix crs;
   std::vector<double> residuals;
   double cost = 0.0;
@@ -76,6 +122,10 @@ bool RobustCovariance(ceres::Problem* problem, std::vector<double>* theta, const
     return false;
   }
   const int g_count = next;
+  if (np > kMaxRobustParameters) {
+    return SparseRobustCovariance(problem, theta->data(), eo.parameter_blocks, nfree, threads, crs, residuals,
+                                  row_cluster, g_count, cov, clusters, why);
+  }
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(np, np);
   Eigen::MatrixXd scores = Eigen::MatrixXd::Zero(np, g_count);
   for (int row = 0; row < crs.num_rows; ++row) {
@@ -150,7 +200,11 @@ void ReportCovarianceAndIdentifiability(ceres::Problem* problem, std::vector<dou
                                         IdentificationSummary* summary) {
   const int nfree = static_cast<int>(free.index.size());
   ceres::Covariance::Options co;
-  co.algorithm_type = ceres::DENSE_SVD;
+  // Dense SVD (rank-revealing) for ordinary problems; a large multiple-shooting problem (node states of many
+  // segments) by sparse QR, whose cost grows with the segments instead of their cube.
+  int total = nfree;
+  for (const auto& nd : *nodes) total += kFitStates * static_cast<int>(nd.size());
+  co.algorithm_type = total > kMaxDenseCovarianceParameters ? ceres::SPARSE_QR : ceres::DENSE_SVD;
   co.num_threads = threads;
   ceres::Covariance covariance(co);
   std::vector<std::pair<const double*, const double*>> blocks = {{theta->data(), theta->data()}};
