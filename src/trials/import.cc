@@ -142,13 +142,6 @@ std::vector<std::string> SplitDelimited(const std::string& line, char delimiter,
   return out;
 }
 
-char DetectDelimiter(const std::string& header) {
-  if (header.find('\t') != std::string::npos) return '\t';
-  if (header.find(';') != std::string::npos) return ';';
-  if (header.find(',') != std::string::npos) return ',';
-  return ' ';
-}
-
 std::string DelimiterName(char d) {
   switch (d) {
     case '\t': return "tab";
@@ -545,13 +538,11 @@ double ReadCell(const std::string& path, int line_no, const std::vector<std::str
     if (target.column == "t_s") {
       throw InputError(Where(path, line_no, "the time ('" + header[target.source] + "') is empty"));
     }
-  } else if (!ParseDecimal(cell, &value)) {  // decimal only, as the trial reader
+  } else if (!ParseDelimitedNumber(cell, delimiter, &value)) {  // as the trial reader (trajectory.h)
     std::string comma = cell;
     std::replace(comma.begin(), comma.end(), ',', '.');
-    if (delimiter == ',' || !ParseDecimal(comma, &value)) {
-      throw InputError(Where(path, line_no, "column '" + header[target.source] + "': '" + cell +
-                                                "' is not a finite number" + HexHint(comma)));
-    }
+    throw InputError(Where(path, line_no, "column '" + header[target.source] + "': '" + cell +
+                                              "' is not a finite number" + HexHint(comma)));
   }
   value *= target.factor;
   if (target.negate) value = -value;

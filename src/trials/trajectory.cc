@@ -67,6 +67,118 @@ const std::vector<double>* Trajectory::FindExtra(const std::string& name) const 
   return nullptr;
 }
 
+char DetectDelimiter(const std::string& header_line) {
+  if (header_line.find('\t') != std::string::npos) return '\t';
+  if (header_line.find(';') != std::string::npos) return ';';
+  if (header_line.find(',') != std::string::npos) return ',';
+  return ' ';
+}
+
+bool ParseDelimitedNumber(const std::string& cell, char delimiter, double* value) {
+  if (ParseDecimal(cell, value)) return true;  // decimal only: "0x10" means the same in every reader
+  if (delimiter == ',' || cell.find(',') == std::string::npos) return false;
+  std::string point = cell;
+  std::replace(point.begin(), point.end(), ',', '.');
+  return ParseDecimal(point, value);
+}
+
+namespace {
+
+// What each column of a trial CSV holds: a channel index (0..6), the time, the weight, or
+// kExtra + k for extra column k.
+constexpr int kTime = -1, kWeight = -3, kExtra = 100;
+
+// The columns of the header row `fields` (the line `header` at line_no); extra columns are added to
+// traj->extra, *have_weight tells whether there is a weight column.
+std::vector<int> ReadHeaderRow(const std::string& path, int line_no, const std::string& header,
+                               const std::vector<std::string>& fields, Trajectory* traj, bool* have_weight) {
+  std::vector<int> column_kind;
+  bool have_time = false;
+  for (const std::string& raw : fields) {
+    const std::string name = Trim(raw);
+    if (std::count_if(fields.begin(), fields.end(), [&](const std::string& f) { return Trim(f) == name; }) > 1) {
+      throw InputError(Where(path, line_no, "duplicate column '" + name + "'"));
+    }
+    if (name == "t_s") {
+      column_kind.push_back(kTime);
+      have_time = true;
+      continue;
+    }
+    if (name == "weight") {
+      column_kind.push_back(kWeight);
+      *have_weight = true;
+      continue;
+    }
+    int kind = -2;
+    for (const auto& info : ChannelTable()) {
+      if (name == info.column) kind = static_cast<int>(info.channel);
+    }
+    if (kind == -2) {
+      if (name.empty()) throw InputError(Where(path, line_no, "empty column name in the header"));
+      kind = kExtra + static_cast<int>(traj->extra.size());
+      traj->extra.push_back({name, {}});
+    }
+    column_kind.push_back(kind);
+  }
+  if (!have_time) throw InputError(Where(path, line_no, "the header has no 't_s' column (got '" + header + "')"));
+  return column_kind;
+}
+
+// A position or speed beyond the plausible magnitudes (a corrupt cell such as 1e300) is refused.
+void CheckPlausible(const std::string& path, int line_no, int kind, const std::string& cell, double value) {
+  const Channel channel = static_cast<Channel>(kind);
+  const bool position = channel == Channel::kX || channel == Channel::kY;
+  const bool speed = channel == Channel::kU || channel == Channel::kV;
+  if (!position && !speed) return;
+  const double limit = position ? kMaxPlausiblePosition : kMaxPlausibleSpeed;
+  if (!(std::abs(value) > limit)) return;
+  const std::string column = ChannelTable()[kind].column;
+  throw InputError(Where(path, line_no, column + " " + cell + " is not a plausible " +
+                                            (position ? "position" : "speed") + " (|" + column + "| must be at most " +
+                                            FormatDouble(limit) + (position ? " m)" : " m/s)")));
+}
+
+// One data row into traj.
+void ReadDataRow(const std::string& path, int line_no, char delimiter, const std::vector<std::string>& fields,
+                 const std::vector<int>& column_kind, Trajectory* traj) {
+  if (fields.size() != column_kind.size()) {
+    throw InputError(Where(path, line_no,
+                           "expected " + std::to_string(column_kind.size()) + " fields, found " +
+                               std::to_string(fields.size())));
+  }
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    const int kind = column_kind[k];
+    const std::string cell = Trim(fields[k]);
+    double value = std::numeric_limits<double>::quiet_NaN();
+    if (cell.empty()) {
+      if (kind == kTime) throw InputError(Where(path, line_no, "the time t_s is empty"));
+      if (kind == kWeight) throw InputError(Where(path, line_no, "the weight is empty"));
+    } else if (!ParseDelimitedNumber(cell, delimiter, &value)) {
+      throw InputError(Where(path, line_no, "field " + std::to_string(k + 1) + " ('" + cell +
+                                                "') is not a finite number" + HexHint(cell)));
+    }
+    if (kind == kTime) {
+      if (!traj->t.empty() && !(value > traj->t.back())) {
+        throw InputError(Where(path, line_no, "time " + cell + " s does not increase (previous " +
+                                                  FormatDouble(traj->t.back()) + " s)"));
+      }
+      traj->t.push_back(value);
+    } else if (kind == kWeight) {
+      if (!(value >= 0.0 && value <= 1.0)) {
+        throw InputError(Where(path, line_no, "weight " + cell + " is outside [0, 1]"));
+      }
+      traj->weight.push_back(value);
+    } else if (kind >= kExtra) {
+      traj->extra[kind - kExtra].values.push_back(value);
+    } else {
+      CheckPlausible(path, line_no, kind, cell, value);
+      traj->data[kind].push_back(value * ChannelTable()[kind].to_si);
+    }
+  }
+}
+
+}  // namespace
+
 Trajectory ReadTrajectoryCsv(const std::string& path) {
   std::istringstream in(ReadFile(path));
   Trajectory traj;
@@ -75,8 +187,7 @@ Trajectory ReadTrajectoryCsv(const std::string& path) {
   int execute_line = 0;
   bool have_header = false;
   bool have_weight = false;
-  // For each column: channel index (0..6), -1 for time, -3 for weight, or 100+k for extra column k.
-  constexpr int kTime = -1, kWeight = -3;
+  char delimiter = ',';
   std::vector<int> column_kind;
   while (std::getline(in, line)) {
     ++line_no;
@@ -99,75 +210,15 @@ Trajectory ReadTrajectoryCsv(const std::string& path) {
       traj.comments.push_back(comment);
       continue;
     }
-    const std::vector<std::string> fields = Split(trimmed, ',');
     if (!have_header) {
       have_header = true;
-      bool have_time = false;
-      for (const std::string& raw : fields) {
-        const std::string name = Trim(raw);
-        if (std::count_if(fields.begin(), fields.end(),
-                          [&](const std::string& f) { return Trim(f) == name; }) > 1) {
-          throw InputError(Where(path, line_no, "duplicate column '" + name + "'"));
-        }
-        if (name == "t_s") {
-          column_kind.push_back(kTime);
-          have_time = true;
-          continue;
-        }
-        if (name == "weight") {
-          column_kind.push_back(kWeight);
-          have_weight = true;
-          continue;
-        }
-        int kind = -2;
-        for (const auto& info : ChannelTable()) {
-          if (name == info.column) kind = static_cast<int>(info.channel);
-        }
-        if (kind == -2) {
-          if (name.empty()) throw InputError(Where(path, line_no, "empty column name in the header"));
-          kind = 100 + static_cast<int>(traj.extra.size());
-          traj.extra.push_back({name, {}});
-        }
-        column_kind.push_back(kind);
-      }
-      if (!have_time) {
-        throw InputError(Where(path, line_no, "the header has no 't_s' column (got '" + trimmed + "')"));
-      }
+      delimiter = DetectDelimiter(trimmed);
+      if (delimiter == ' ') delimiter = ',';  // one column, or blanks: no dialect of a trial CSV
+      column_kind = ReadHeaderRow(path, line_no, trimmed, Split(line, delimiter), &traj, &have_weight);
       continue;
     }
-    if (fields.size() != column_kind.size()) {
-      throw InputError(Where(path, line_no,
-                             "expected " + std::to_string(column_kind.size()) + " fields, found " +
-                                 std::to_string(fields.size())));
-    }
-    for (std::size_t k = 0; k < fields.size(); ++k) {
-      const int kind = column_kind[k];
-      const std::string cell = Trim(fields[k]);
-      double value = std::numeric_limits<double>::quiet_NaN();
-      if (cell.empty()) {
-        if (kind == kTime) throw InputError(Where(path, line_no, "the time t_s is empty"));
-        if (kind == kWeight) throw InputError(Where(path, line_no, "the weight is empty"));
-      } else if (!ParseDecimal(cell, &value)) {
-        throw InputError(Where(path, line_no, "field " + std::to_string(k + 1) + " ('" + cell +
-                                                  "') is not a finite number" + HexHint(cell)));
-      }
-      if (kind == kTime) {
-        if (!traj.t.empty() && !(value > traj.t.back())) {
-          throw InputError(Where(path, line_no, "time " + cell + " s does not increase (previous " +
-                                                    FormatDouble(traj.t.back()) + " s)"));
-        }
-        traj.t.push_back(value);
-      } else if (kind == kWeight) {
-        if (!(value >= 0.0 && value <= 1.0)) {
-          throw InputError(Where(path, line_no, "weight " + cell + " is outside [0, 1]"));
-        }
-        traj.weight.push_back(value);
-      } else if (kind >= 100) {
-        traj.extra[kind - 100].values.push_back(value);
-      } else {
-        traj.data[kind].push_back(value * ChannelTable()[kind].to_si);
-      }
-    }
+    // The line itself, not its trimmed copy: a tab file may end in an empty cell.
+    ReadDataRow(path, line_no, delimiter, Split(line, delimiter), column_kind, &traj);
   }
   if (!have_header) throw InputError(path + ": no header line (expected 't_s,...')");
   if (traj.t.size() < 2) throw InputError(path + ": fewer than two data rows");

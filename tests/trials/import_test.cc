@@ -219,6 +219,36 @@ TEST(ImportDelimited, ErrorsNameTheColumnOrTime) {
   EXPECT_NE(ImportError(bad, ImportOptions()).find("no time column"), std::string::npos);
 }
 
+// Import and the trial reader read one dialect (trajectory.h DetectDelimiter, ParseDelimitedNumber):
+// a tab or ';' record with decimal commas under trial names gives the same samples either way.
+TEST(ImportDelimited, ReadsTheDialectsOfTheTrialReader) {
+  const std::string dir = testing::TempDir("import_dialects");
+  for (const char delimiter : {'\t', ';'}) {
+    std::string text = "t_s;x_m;psi_deg;u_mps\n0;0,25;1,5;7\n0,5;1,75;2;7,125\n1;3;2,5;7,25\n";
+    std::replace(text.begin(), text.end(), ';', delimiter);
+    const std::string path = Write(dir, delimiter == ';' ? "semicolon.csv" : "tab.tsv", text);
+    EXPECT_EQ(DetectDelimiter(text.substr(0, text.find('\n'))), delimiter);
+    ImportReport report;
+    const Trajectory imported = ImportTrial(path, ImportOptions(), &report);
+    const Trajectory read = ReadTrajectoryCsv(path);
+    EXPECT_EQ(imported.t, read.t);
+    EXPECT_EQ(imported[Channel::kX], read[Channel::kX]);
+    EXPECT_EQ(imported[Channel::kU], read[Channel::kU]);
+    EXPECT_EQ(read[Channel::kX][1], 1.75);
+    EXPECT_NEAR(imported[Channel::kPsi][2], read[Channel::kPsi][2], 1e-15);  // import unwraps, in SI
+  }
+  double value = 0.0;
+  EXPECT_TRUE(ParseDelimitedNumber("1,5", ';', &value));
+  EXPECT_EQ(value, 1.5);
+  EXPECT_TRUE(ParseDelimitedNumber("-2,5e3", '\t', &value));
+  EXPECT_EQ(value, -2500.0);
+  EXPECT_FALSE(ParseDelimitedNumber("1,5", ',', &value));
+  EXPECT_FALSE(ParseDelimitedNumber("1,5,0", ';', &value));
+  EXPECT_FALSE(ParseDelimitedNumber("1.000,5", ';', &value));
+  EXPECT_EQ(DetectDelimiter("t_s,x_m"), ',');
+  EXPECT_EQ(DetectDelimiter("t [s]   x [m]"), ' ');
+}
+
 // GNSS freezes: a 700 s, 10 Hz record of a ship accelerating from rest and turning, positions with
 // 1 cm noise rounded to 1 mm; 100 holds of 1..10 repeated samples inserted at known samples.
 TEST(GnssFreezes, PrecisionAndRecallOnASyntheticRecord) {

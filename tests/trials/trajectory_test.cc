@@ -1,4 +1,5 @@
 // The trial CSV reader and writer: weights, empty cells, input channels, the execute time, errors.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -114,6 +115,74 @@ TEST(TrialCsv, ErrorsNameTheFileAndLine) {
   // Existing errors still there.
   EXPECT_NE(ReadError("t_s,delta_deg\n0,1\n0,2\n").find("does not increase"), std::string::npos);
   EXPECT_NE(ReadError("t_s,delta_deg\n0,1,3\n1,2\n").find("expected 2 fields"), std::string::npos);
+}
+
+// Every dialect reads the same values: ',' with a decimal point, ';' or tab with a decimal comma
+// (or point), detected from the header (DetectDelimiter, shared with shipfit import).
+TEST(TrialCsv, DialectsReadTheSameValues) {
+  const std::string dir = testing::TempDir("trials_reader_dialects");
+  const Trajectory comma = ReadTrajectoryCsv(Write(dir, "comma.csv",
+                                                   "# ship: m\n# execute_time_s: 1\n"
+                                                   "t_s,x_m,psi_deg,u_mps,weight,n_rps\n"
+                                                   "0,0.5,10.25,7.5,1,\n1,1.5,,7.25,0.5,2\n2,2.5,11,7,1,2.5\n"));
+  const std::string semicolon_text =
+      "# ship: m\n# execute_time_s: 1\n"
+      "t_s;x_m;psi_deg;u_mps;weight;n_rps\n"
+      "0;0,5;10,25;7,5;1;\n1;1.5;;7,25;0,5;2\n2;2,5;11;7;1;2,5\n";
+  std::string tab_text = semicolon_text;
+  std::replace(tab_text.begin(), tab_text.end(), ';', '\t');
+  for (const std::string& name : {std::string("semicolon.csv"), std::string("tab.tsv")}) {
+    const Trajectory t = ReadTrajectoryCsv(Write(dir, name, name == "tab.tsv" ? tab_text : semicolon_text));
+    EXPECT_EQ(t.t, comma.t) << name;
+    EXPECT_EQ(t.weight, comma.weight) << name;
+    EXPECT_EQ(t.comments, comma.comments) << name;
+    EXPECT_EQ(*t.execute_time, *comma.execute_time) << name;
+    for (int c = 0; c < kNumChannels; ++c) {
+      ASSERT_EQ(t.data[c].size(), comma.data[c].size()) << name << " channel " << c;
+      for (std::size_t i = 0; i < t.data[c].size(); ++i) {
+        if (std::isnan(comma.data[c][i])) {
+          EXPECT_TRUE(std::isnan(t.data[c][i])) << name;
+        } else {
+          EXPECT_EQ(t.data[c][i], comma.data[c][i]) << name << " channel " << c << " sample " << i;
+        }
+      }
+    }
+    ASSERT_NE(t.FindExtra("n_rps"), nullptr) << name;
+    EXPECT_TRUE(std::isnan((*t.FindExtra("n_rps"))[0])) << name;  // an empty last cell, kept in a tab file
+    EXPECT_EQ((*t.FindExtra("n_rps"))[2], 2.5) << name;
+    // Written back with ',' and decimal points, as always.
+    EXPECT_EQ(TrajectoryToCsv(t), TrajectoryToCsv(comma)) << name;
+  }
+}
+
+TEST(TrialCsv, DialectErrorsNameTheFileAndLine) {
+  // The header of a ';' file is split at ';'.
+  EXPECT_NE(ReadError("t_s;x_m\n0;1\n1;2;3\n").find("bad.csv:3: expected 2 fields, found 3"), std::string::npos);
+  const std::string no_time = ReadError("time;x_m\n0;1\n1;2\n");
+  EXPECT_NE(no_time.find("bad.csv:1: the header has no 't_s' column (got 'time;x_m')"), std::string::npos) << no_time;
+  // A decimal comma is no number in a ',' file (there the comma splits the cell) ...
+  EXPECT_NE(ReadError("t_s,x_m\n0,1,5\n1,2\n").find("bad.csv:2: expected 2 fields, found 3"), std::string::npos);
+  // ... and two decimal separators are no number in any.
+  const std::string two = ReadError("t_s;x_m\n0;1,5\n1;2,5,0\n");
+  EXPECT_NE(two.find("bad.csv:3: field 2 ('2,5,0') is not a finite number"), std::string::npos) << two;
+  EXPECT_NE(ReadError("t_s\tx_m\n0\t1\n0\t2\n").find("bad.csv:3: time 0 s does not increase"), std::string::npos);
+  EXPECT_NE(ReadError("t_s;x_m\n0;0x10\n1;2\n").find("hexadecimal is not accepted"), std::string::npos);
+}
+
+TEST(TrialCsv, ImplausiblePositionsAndSpeedsAreRefusedWithTheLine) {
+  const std::string far = ReadError("t_s,x_m,y_m\n0,0,0\n1,1e300,0\n2,2,0\n");
+  EXPECT_NE(far.find("bad.csv:3: x_m 1e300 is not a plausible position (|x_m| must be at most 1000000000 m)"),
+            std::string::npos)
+      << far;
+  EXPECT_NE(ReadError("t_s;y_m\n0;0\n1;-2e9\n").find("bad.csv:3: y_m -2e9 is not a plausible position"),
+            std::string::npos);
+  const std::string fast = ReadError("t_s,u_mps,v_mps\n0,5,0\n1,5,0\n2,5,1500\n");
+  EXPECT_NE(fast.find("bad.csv:4: v_mps 1500 is not a plausible speed (|v_mps| must be at most 1000 m/s)"),
+            std::string::npos)
+      << fast;
+  EXPECT_NE(ReadError("t_s,u_mps\n0,5\n1,-1001\n").find("bad.csv:3: u_mps -1001"), std::string::npos);
+  // At the limits, and far in other channels (not positions or speeds), a file still reads.
+  EXPECT_EQ(ReadError("t_s,x_m,y_m,u_mps,v_mps,psi_deg\n0,1e9,-1e9,1000,-1000,1e6\n1,0,0,0,0,0\n"), "");
 }
 
 TEST(TrialCsv, ShippedTrialsStillRead) {

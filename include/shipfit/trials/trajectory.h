@@ -64,16 +64,33 @@ struct Trajectory {
   double Weight(std::size_t i) const { return weight.empty() ? 1.0 : weight[i]; }
 };
 
-// Reads a run/trial CSV. An empty cell is a missing value (NaN), except in t_s and weight.
+// The dialects of delimited text (docs/file_formats.md, "Dialects"), shared by every reader of
+// trials, runs and rudder tables (ReadTrajectoryCsv) and by `shipfit import`: the delimiter is
+// detected from the header line, a tab if it has one, else ';' if it has one, else ',' if it has
+// one, else ' ' (runs of blanks; only import reads those).
+char DetectDelimiter(const std::string& header_line);
+// A cell as a decimal number (core/text.h ParseDecimal). With a delimiter other than ',' a decimal
+// comma is read too: "1,5" is 1.5 in a ';' or tab file (and an error in a ',' file).
+bool ParseDelimitedNumber(const std::string& cell, char delimiter, double* value);
+
+// The largest plausible magnitude of a position (x_m, y_m: 1e9 m) and of a speed (u_mps, v_mps:
+// 1e3 m/s) in a trial or run; a value beyond is an error of the file, not a manoeuvre.
+constexpr double kMaxPlausiblePosition = 1e9;
+constexpr double kMaxPlausibleSpeed = 1e3;
+
+// Reads a run/trial CSV in any dialect (DetectDelimiter; ',' for a header with no delimiter). An
+// empty cell is a missing value (NaN), except in t_s and weight.
 // @throws InputError naming the file and line on: no header, no t_s column, duplicate or unnamed
 // column, wrong field count, text that is not a finite number (including "nan", "inf"), an empty
-// time, time not strictly increasing, a weight outside [0, 1], fewer than two rows, all weights 0,
-// an execute time that is not a number or lies outside [t.front(), t.back()].
+// time, time not strictly increasing, a weight outside [0, 1], a position or speed beyond the
+// plausible magnitudes above, fewer than two rows, all weights 0, an execute time that is not a
+// number or lies outside [t.front(), t.back()].
 Trajectory ReadTrajectoryCsv(const std::string& path);
 
 // The CSV text of a trajectory: the comments (a "execute_time_s" comment replaced by
 // `execute_time`), then t_s, all present channels, `weight` when non-empty, the extra columns.
-// NaN is written as an empty cell, so ReadTrajectoryCsv(TrajectoryToCsv(t)) gives t back.
+// NaN is written as an empty cell, so ReadTrajectoryCsv(TrajectoryToCsv(t)) gives t back. Always
+// ',' and a decimal point, whatever the dialect read.
 std::string TrajectoryToCsv(const Trajectory& trajectory);
 
 // Linear interpolation of `values` sampled at `t` (clamped at the ends).

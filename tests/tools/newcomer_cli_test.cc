@@ -1,0 +1,93 @@
+// The command-line side of issue 20 ("Standard files and a newcomer's path"): every reader of
+// trials, runs and rudder tables reads the dialects `shipfit import` reads; help and the command
+// list; the closest coefficient name; the `# command:` line re-runs as written; bad input that used
+// to get through.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "shipfit/core/file.h"
+#include "test_utilities/run_shipfit.h"
+#include "test_utilities/test_paths.h"
+
+namespace shipfit {
+namespace {
+
+namespace fs = std::filesystem;
+
+using Result = testing::ShipfitResult;
+Result Shipfit(const std::string& args, const std::string& dir, const std::string& tag = "run") {
+  return testing::RunShipfit(args, dir, tag);
+}
+
+void Write(const std::string& path, const std::string& content) { std::ofstream(path) << content; }
+
+// The trial CSV `text` in the European dialect: ';' between cells, a decimal comma; comments kept.
+std::string Semicolons(const std::string& text) {
+  std::string out, line;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    line = text.substr(begin, end - begin);
+    if (line.empty() || line[0] != '#') {
+      std::replace(line.begin(), line.end(), ',', ';');
+      std::replace(line.begin(), line.end(), '.', ',');
+    }
+    out += line + "\n";
+    begin = end + 1;
+  }
+  return out;
+}
+
+// The text of `file` with every occurrence of `from` replaced by `to`.
+std::string Replaced(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+TEST(NewcomerCli, CharacteristicsOfASemicolonDecimalCommaTrialEqualThoseOfTheCommaFile) {
+  const std::string dir = testing::TempDir("newcomer_dialect");
+  const std::string comma = testing::SourcePath("trials/mariner/turn35.csv");
+  const std::string semicolon = dir + "/turn35_semicolon.csv";
+  Write(semicolon, Semicolons(ReadFile(comma)));
+  ASSERT_NE(ReadFile(semicolon).find("\n0,000000;"), std::string::npos);
+  const std::string common = " --manoeuvre turn:35 --ship coefficients/mariner.xml --summary ";
+  const Result a = Shipfit("characteristics --trial " + comma + common + dir + "/comma.json", dir, "comma");
+  const Result b = Shipfit("characteristics --trial " + semicolon + common + dir + "/semicolon.json", dir, "semicolon");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(Replaced(ReadFile(dir + "/semicolon.json"), semicolon, comma), ReadFile(dir + "/comma.json"));
+  EXPECT_EQ(Replaced(b.out, semicolon, comma), a.out);
+
+  // A rudder table in the dialect drives the same run.
+  Write(dir + "/rudder_comma.csv", "t_s,delta_deg\n0,0\n10,15.5\n100,15.5\n");
+  Write(dir + "/rudder_tab.csv", "t_s\tdelta_deg\n0\t0\n10\t15,5\n100\t15,5\n");
+  for (const char* table : {"comma", "tab"}) {
+    const Result r = Shipfit("simulate --ship coefficients/mariner.xml --manoeuvre rudder:" + dir + "/rudder_" + table +
+                                 ".csv --out " + dir + "/run_" + table + ".csv",
+                             dir, table);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  const auto data = [](const std::string& path) {
+    const std::string text = ReadFile(path);
+    return text.substr(text.find("\nt_s,"));
+  };
+  EXPECT_EQ(data(dir + "/run_tab.csv"), data(dir + "/run_comma.csv"));
+
+  // An error in the dialect names the file and line.
+  std::string bad = Semicolons(ReadFile(comma));
+  bad.insert(bad.find("\n0,000000;") + 1, "0,000000;1,2,3;");
+  Write(dir + "/bad.csv", bad);
+  const Result r = Shipfit("characteristics --trial " + dir + "/bad.csv" + common + dir + "/never.json", dir, "bad");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("bad.csv:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/never.json"));
+}
+
+}  // namespace
+}  // namespace shipfit
