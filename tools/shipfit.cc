@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <iostream>
 #include <map>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <glog/logging.h>
@@ -20,14 +23,24 @@ int main(int argc, char** argv) {
   shipfit::tools::SetCommandLine(argc, argv);
   CLI::App app{"shipfit: ship manoeuvring prediction and hydrodynamic-derivative identification"};
   app.set_version_flag("--version", std::string("shipfit ") + SHIPFIT_VERSION_STRING);
-  app.require_subcommand(1);
-  app.footer("Run 'shipfit <command> --help' for the options and an example of each command.");
+  // At most one command; none prints the command list (exit 0), as --help does.
+  app.require_subcommand(0, 1);
+  app.footer("Run 'shipfit <command> --help' or 'shipfit help <command>' for the options and an example of each "
+             "command.");
   std::map<const CLI::App*, const shipfit::tools::Command*> commands;
+  std::vector<std::string> names;
   for (const shipfit::tools::Command& command : shipfit::tools::Commands()) {
     CLI::App* subcommand = app.add_subcommand(command.name, command.summary);
     command.register_options(subcommand);
     commands[subcommand] = &command;
+    names.push_back(command.name);
   }
+  // `shipfit help CMD` prints exactly what `shipfit CMD --help` prints; `shipfit help`, the list.
+  std::string help_topic;
+  CLI::App* help = app.add_subcommand("help", "Print the command list, or with COMMAND what 'shipfit COMMAND --help' "
+                                              "prints");
+  names.push_back("help");
+  help->add_option("command", help_topic, "The command")->check(CLI::IsMember(names));
 
   // Numbers on the command line are decimal, as in the data files: CLI11 alone reads "0x10" as 16.
   shipfit::tools::RequireDecimalNumbers(&app);
@@ -41,6 +54,15 @@ int main(int argc, char** argv) {
     return EXIT_FAILURE;
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  }
+  if (app.get_subcommands().empty() || app.got_subcommand(help)) {
+    if (!help_topic.empty()) {
+      std::cout << app.get_subcommand(help_topic)->help(app.get_name());
+    } else {
+      app.clear();  // forget the parsed `help`, or app.help() would print the help of `help`
+      std::cout << app.help();
+    }
+    return EXIT_SUCCESS;
   }
   const CLI::App* parsed = app.get_subcommands().front();
   const std::string name = parsed->get_name();

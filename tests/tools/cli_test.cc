@@ -31,7 +31,8 @@ TEST(Cli, VersionAndHelpWithExamples) {
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("Example"), std::string::npos) << cmd;
   }
-  EXPECT_NE(Shipfit("", dir).code, 0);  // a subcommand is required
+  // No command: the command list, as --help (issue 20; tests/tools/newcomer_cli_test.cc).
+  EXPECT_EQ(Shipfit("", dir).code, 0);
 }
 
 TEST(Cli, SimulateTurnWritesRunAndSummaryContract) {

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -87,6 +89,50 @@ TEST(NewcomerCli, CharacteristicsOfASemicolonDecimalCommaTrialEqualThoseOfTheCom
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("bad.csv:"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/never.json"));
+}
+
+// The commands `shipfit --help` lists (the lines under "Subcommands:").
+std::vector<std::string> ListedCommands(const std::string& help) {
+  std::vector<std::string> names;
+  std::istringstream in(help.substr(help.find("Subcommands:")));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line) && line.size() > 2 && line[0] == ' ') {
+    std::istringstream words(line);
+    std::string name;
+    words >> name;
+    names.push_back(name);
+  }
+  return names;
+}
+
+TEST(NewcomerCli, HelpCommandEqualsCommandHelpAndNoCommandListsThem) {
+  const std::string dir = testing::TempDir("newcomer_help");
+  const Result help = Shipfit("--help", dir, "help");
+  ASSERT_EQ(help.code, 0) << help.err;
+  const Result none = Shipfit("", dir, "none");
+  EXPECT_EQ(none.code, 0) << none.err;
+  EXPECT_EQ(none.out, help.out);
+  EXPECT_EQ(none.err, "");
+  const Result list = Shipfit("help", dir, "list");
+  EXPECT_EQ(list.code, 0) << list.err;
+  EXPECT_EQ(list.out, help.out);
+  const std::vector<std::string> commands = ListedCommands(help.out);
+  ASSERT_GE(commands.size(), 15u) << help.out;
+  for (const char* expected : {"simulate", "fit", "characteristics", "import", "report", "help"}) {
+    EXPECT_NE(std::find(commands.begin(), commands.end(), expected), commands.end()) << expected;
+  }
+  for (const std::string& command : commands) {
+    const Result a = Shipfit("help " + command, dir, "a");
+    const Result b = Shipfit(command + " --help", dir, "b");
+    EXPECT_EQ(a.code, 0) << command << ": " << a.err;
+    EXPECT_EQ(b.code, 0) << command << ": " << b.err;
+    EXPECT_EQ(a.out, b.out) << command;
+    EXPECT_NE(a.out.find("Usage:"), std::string::npos) << command;
+  }
+  const Result unknown = Shipfit("help fitt", dir, "unknown");
+  EXPECT_NE(unknown.code, 0);
+  EXPECT_NE(unknown.err.find("fitt not in {simulate,"), std::string::npos) << unknown.err;
 }
 
 }  // namespace
