@@ -52,7 +52,13 @@ FreePreset PresetOf(const std::string& mode) {
   return preset;
 }
 
-void AddBounds(const Model& model, const std::vector<std::string>& bounds, FitConfig* config) {
+// "; did you mean Nr? (the set has Xu, ... or Nd)": the end of the message on an unknown coefficient name.
+std::string NotInSet(const CoefficientSet& set, const std::string& name) {
+  return UnknownNameHint(name, set.Names(), "the set has");
+}
+
+void AddBounds(const Model& model, const CoefficientSet& set, const std::vector<std::string>& bounds,
+               FitConfig* config) {
   for (const std::string& b : bounds) {
     const auto eq = b.find('=');
     const auto colon = b.find(':', eq == std::string::npos ? 0 : eq);
@@ -63,7 +69,7 @@ void AddBounds(const Model& model, const std::vector<std::string>& bounds, FitCo
     }
     const std::string name = Trim(b.substr(0, eq));
     const int idx = model.IndexOf(name);
-    if (idx < 0) throw InputError("--bound: coefficient '" + name + "' is not in the set");
+    if (idx < 0) throw InputError("--bound: coefficient '" + name + "' is not in the set" + NotInSet(set, name));
     if (!(lo < hi)) throw InputError("--bound: '" + b + "': contradictory bounds (LO must be below HI)");
     const double sign = model.ConventionSign(idx);
     config->bounds[name] = sign > 0 ? std::make_pair(lo, hi) : std::make_pair(-hi, -lo);
@@ -75,7 +81,7 @@ void AddPriors(const Model& model, const CoefficientSet& set, const FitSetupOpti
   const std::vector<double>& start = model.parameters();
   auto add_prior = [&](const std::string& name, double sigma) {
     const int idx = model.IndexOf(name);
-    if (idx < 0) throw InputError("--prior: coefficient '" + name + "' is not in the set");
+    if (idx < 0) throw InputError("--prior: coefficient '" + name + "' is not in the set" + NotInSet(set, name));
     if (!(sigma > 0)) throw InputError("--prior: the sigma of '" + name + "' must be positive");
     config->priors[name] = Prior{start[static_cast<std::size_t>(idx)], sigma};
   };
@@ -125,14 +131,17 @@ std::vector<std::string> SelectFreeCoefficients(const CoefficientSet& set, const
   } else {
     for (const std::string& name : SplitNames(mode)) {
       if (set.Find(name) == nullptr) {
-        throw InputError("--free: coefficient '" + name + "' is not in set '" + set.name + "'" + where);
+        throw InputError("--free: coefficient '" + name + "' is not in set '" + set.name + "'" + where +
+                         NotInSet(set, name));
       }
       if (std::find(free.begin(), free.end(), name) != free.end()) throw InputError("--free: '" + name + "' twice");
       free.push_back(name);
     }
   }
   for (const std::string& name : SplitNames(fixed)) {
-    if (set.Find(name) == nullptr) throw InputError("--fixed: coefficient '" + name + "' is not in the set");
+    if (set.Find(name) == nullptr) {
+      throw InputError("--fixed: coefficient '" + name + "' is not in the set" + NotInSet(set, name));
+    }
     free.erase(std::remove(free.begin(), free.end(), name), free.end());
   }
   if (free.empty()) throw InputError("--free selects no coefficient (" + mode + ")");
@@ -142,7 +151,7 @@ std::vector<std::string> SelectFreeCoefficients(const CoefficientSet& set, const
 FitConfig MakeFitConfig(const Model& model, const CoefficientSet& set, const FitSetupOptions& setup) {
   FitConfig config;
   config.free = SelectFreeCoefficients(set, setup.free, setup.fixed, setup.where);
-  AddBounds(model, setup.bounds, &config);
+  AddBounds(model, set, setup.bounds, &config);
   AddPriors(model, set, setup, PresetOf(Trim(setup.free)) == FreePreset::kMissing, &config);
   return config;
 }

@@ -1,5 +1,8 @@
 #include "shipfit/core/text.h"
 
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "shipfit/core/angles.h"
@@ -31,6 +34,30 @@ TEST(ParseDecimal, AcceptsDecimalNotationOnly) {
     EXPECT_FALSE(ParseDecimal(bad, &x)) << bad;
   }
   EXPECT_TRUE(IsDecimalNumber("1e999"));  // the notation is fine; the value is not finite
+}
+
+TEST(EditDistance, CountsEditsAndSwapsWithoutCase) {
+  EXPECT_EQ(EditDistance("", ""), 0u);
+  EXPECT_EQ(EditDistance("Nr", "Nr"), 0u);
+  EXPECT_EQ(EditDistance("nr", "Nr"), 0u);
+  EXPECT_EQ(EditDistance("Nrr", "Nr"), 1u);    // deletion
+  EXPECT_EQ(EditDistance("Yv", "Yvv"), 1u);    // insertion
+  EXPECT_EQ(EditDistance("Yv", "Nv"), 1u);     // substitution
+  EXPECT_EQ(EditDistance("Nvr", "Nrv"), 1u);   // adjacent swap
+  EXPECT_EQ(EditDistance("kitten", "sitting"), 3u);
+  EXPECT_EQ(EditDistance("", "abc"), 3u);
+}
+
+TEST(ClosestName, SuggestsOnlyCloseNames) {
+  const std::vector<std::string> names = {"Xu", "Yv", "Yr", "Nv", "Nr", "Nru", "Nrrr"};
+  EXPECT_EQ(ClosestName("Nrr", names), "Nr");  // Nr, Nru and Nrrr are one edit away: the first
+  EXPECT_EQ(ClosestName("nr", names), "Nr");
+  EXPECT_EQ(ClosestName("Nxyz", names), "");  // three edits from any: no guess
+  EXPECT_EQ(ClosestName("Nr", {}), "");
+  EXPECT_EQ(ClosestName("tactical_diamter_m", {"advance_m", "tactical_diameter_m"}), "tactical_diameter_m");
+  EXPECT_EQ(ClosestName("Zz", names), "");
+  EXPECT_EQ(UnknownNameHint("Nrr", {"Yv", "Nr"}, "the set has"), "; did you mean Nr? (the set has Yv or Nr)");
+  EXPECT_EQ(UnknownNameHint("Zz", {"Xu", "Yv", "Nr"}, "the set has"), " (the set has Xu, Yv or Nr)");
 }
 
 TEST(FormatDouble, ReadsBackExactly) {

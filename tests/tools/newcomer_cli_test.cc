@@ -135,5 +135,28 @@ TEST(NewcomerCli, HelpCommandEqualsCommandHelpAndNoCommandListsThem) {
   EXPECT_NE(unknown.err.find("fitt not in {simulate,"), std::string::npos) << unknown.err;
 }
 
+TEST(NewcomerCli, AnUnknownCoefficientNameGetsTheClosestAndTheSetsNames) {
+  const std::string dir = testing::TempDir("newcomer_names");
+  const Result r = Shipfit("fit --ship coefficients/mariner.xml --trial trials/mariner/turn35.csv --free Yv,Nrr --out " +
+                               dir + "/never.xml",
+                           dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--free: coefficient 'Nrr' is not in set 'chislett1965-nonlinear' of ship 'mariner' "
+                       "(coefficients/mariner.xml); did you mean Nr? (the set has Xudot, Yvdot, "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(", Y0uu or N0uu)\n"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/never.xml"));
+  // No close name: the list alone.
+  const Result far = Shipfit("sensitivity --ship coefficients/mariner.xml --manoeuvre turn:35 --coefficients Qqqq "
+                             "--out " + dir + "/never.json",
+                             dir, "far");
+  EXPECT_NE(far.code, 0);
+  EXPECT_NE(far.err.find("'Qqqq' is not in set 'chislett1965-nonlinear' of ship 'mariner' (coefficients/mariner.xml) "
+                         "(the set has Xudot, "),
+            std::string::npos)
+      << far.err;
+}
+
 }  // namespace
 }  // namespace shipfit

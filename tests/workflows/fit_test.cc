@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "shipfit/core/error.h"
+#include "shipfit/core/text.h"
 #include "shipfit/workflows/simulation.h"
 #include "test_utilities/test_paths.h"
 
@@ -53,10 +54,16 @@ TEST(SelectFreeCoefficients, Messages) {
   const Database db = Mariner();
   const CoefficientSet& set = db.ships[0].sets[0];
   EXPECT_EQ(ErrorOf([&] { SelectFreeCoefficients(set, "Nr,Nope", "", " of ship 'mariner' (m.xml)"); }),
-            "--free: coefficient 'Nope' is not in set 'chislett1965-nonlinear' of ship 'mariner' (m.xml)");
+            "--free: coefficient 'Nope' is not in set 'chislett1965-nonlinear' of ship 'mariner' (m.xml)" +
+                UnknownNameHint("Nope", set.Names(), "the set has"));
+  // The closest name and the set's names (issue 20).
+  const std::string typo = ErrorOf([&] { SelectFreeCoefficients(set, "Yv,Nrr", ""); });
+  EXPECT_NE(typo.find("'Nrr' is not in set 'chislett1965-nonlinear'; did you mean Nr? (the set has Xudot, "),
+            std::string::npos)
+      << typo;
   EXPECT_EQ(ErrorOf([&] { SelectFreeCoefficients(set, "Nr,Nr", ""); }), "--free: 'Nr' twice");
   EXPECT_EQ(ErrorOf([&] { SelectFreeCoefficients(set, "Nr", "Zz"); }),
-            "--fixed: coefficient 'Zz' is not in the set");
+            "--fixed: coefficient 'Zz' is not in the set" + UnknownNameHint("Zz", set.Names(), "the set has"));
   EXPECT_EQ(ErrorOf([&] { SelectFreeCoefficients(set, "Nr", "Nr"); }), "--free selects no coefficient (Nr)");
   EXPECT_EQ(ErrorOf([&] { SelectFreeCoefficients(set, "missing", ""); }),
             "--free selects no coefficient (missing)");
@@ -117,14 +124,14 @@ TEST(MakeFitConfig, Messages) {
   s.bounds = {"Nr=1"};
   EXPECT_EQ(error(s), "--bound: 'Nr=1' is not NAME=LO:HI");
   s.bounds = {"Zz=0:1"};
-  EXPECT_EQ(error(s), "--bound: coefficient 'Zz' is not in the set");
+  EXPECT_EQ(error(s), "--bound: coefficient 'Zz' is not in the set" + UnknownNameHint("Zz", set.Names(), "the set has"));
   s.bounds = {"Nr=1:0"};
   EXPECT_EQ(error(s), "--bound: 'Nr=1:0': contradictory bounds (LO must be below HI)");
   s = FitSetupOptions();
   s.priors = {"Nr"};
   EXPECT_EQ(error(s), "--prior: 'Nr' is not NAME=SIGMA");
   s.priors = {"Zz=1"};
-  EXPECT_EQ(error(s), "--prior: coefficient 'Zz' is not in the set");
+  EXPECT_EQ(error(s), "--prior: coefficient 'Zz' is not in the set" + UnknownNameHint("Zz", set.Names(), "the set has"));
   s.priors = {"Nr=0"};
   EXPECT_EQ(error(s), "--prior: the sigma of 'Nr' must be positive");
   s = FitSetupOptions();

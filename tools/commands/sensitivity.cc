@@ -55,7 +55,7 @@ int RunSensitivity(const SensitivityArgs& args) {
   for (const std::string& name : options.coefficients) {
     if (set.Find(name) == nullptr) {
       throw InputError("--coefficients: '" + name + "' is not in set '" + set.name + "' of ship '" + ship.id + "' (" +
-                       loaded.file + ")");
+                       loaded.file + ")" + UnknownNameHint(name, set.Names(), "the set has"));
     }
   }
   options.metrics = NamesOrAll(args.metrics);

@@ -81,7 +81,7 @@ int RunUncertainty(const UncertaintyArgs& args) {
     for (const std::string& name : names) {
       if (set.Find(name) == nullptr) {
         throw InputError("--coefficients: '" + name + "' is not in set '" + set.name + "' of ship '" + ship.id +
-                         "' (" + loaded.file + ")");
+                         "' (" + loaded.file + ")" + UnknownNameHint(name, set.Names(), "the set has"));
       }
     }
     distribution = RelativeSigmaDistribution(model, relative_sigma, names);

@@ -30,6 +30,19 @@ std::vector<std::string> Split(const std::string& text, char separator);
 // A comma-separated list of names: "A, B ,C" -> {"A", "B", "C"}; empty items are dropped.
 std::vector<std::string> SplitNames(const std::string& text);
 
+// The edit distance between a and b: insertions, deletions, substitutions and swaps of two
+// adjacent letters (optimal string alignment), letters compared without regard to case.
+std::size_t EditDistance(const std::string& a, const std::string& b);
+
+// The name among `names` closest to `name` by EditDistance (the first of equals), when it is close:
+// at most max(1, size / 3) edits for a name of that many letters. "" when none is. For the
+// "did you mean Nr?" of a message on an unknown name: ClosestName("Nrr", {"Yv", "Nr"}) == "Nr".
+std::string ClosestName(const std::string& name, const std::vector<std::string>& names);
+// The end of a message on an unknown name: the closest name, if any, and the known ones as the
+// unknown ship id's message lists them (JoinNames): UnknownNameHint("Nrr", {"Yv", "Nr"}, "the set has")
+// == "; did you mean Nr? (the set has Yv or Nr)".
+std::string UnknownNameHint(const std::string& name, const std::vector<std::string>& names, const std::string& known);
+
 }  // namespace shipfit
 
 #endif  // SHIPFIT_CORE_TEXT_H_
