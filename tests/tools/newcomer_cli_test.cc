@@ -3,6 +3,7 @@
 // list; the closest coefficient name; the `# command:` line re-runs as written; bad input that used
 // to get through.
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -156,6 +157,47 @@ TEST(NewcomerCli, AnUnknownCoefficientNameGetsTheClosestAndTheSetsNames) {
                          "(the set has Xudot, "),
             std::string::npos)
       << far.err;
+}
+
+// The line "# KEY: ..." of a CSV's comments, without "# KEY: " ("" when there is none).
+std::string CommentLine(const std::string& text, const std::string& key) {
+  const std::string prefix = "# " + key + ": ";
+  const std::size_t at = text.find("\n" + prefix);
+  if (at == std::string::npos) return "";
+  const std::size_t begin = at + 1 + prefix.size();
+  return text.substr(begin, text.find('\n', begin) - begin);
+}
+
+TEST(NewcomerCli, TheCommandLineOfAnOutputRunsAgainAsWritten) {
+  const std::string dir = testing::TempDir("newcomer_command");
+  // Source columns with blanks, quotes, $ and ; in their names (a tab-separated record).
+  std::string record = "time [s]\theading (deg)\tx's pos [m]\ty $pos; [m]\trudder [deg]\n";
+  for (int i = 0; i < 20; ++i) {
+    record += std::to_string(i) + "\t" + std::to_string(0.5 * i) + "\t" + std::to_string(3.0 * i) + "\t" +
+              std::to_string(0.1 * i) + "\t" + (i < 5 ? "0" : "20") + "\n";
+  }
+  Write(dir + "/record.tsv", record);
+  const Result r = Shipfit("import --in " + dir + "/record.tsv --map \"t_s=time [s],psi_deg=heading (deg),"
+                           "x_m=x's pos [m],y_m=y \\$pos; [m],delta_deg=rudder [deg]\" --from 2 --out " +
+                               dir + "/first.csv",
+                           dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string first = ReadFile(dir + "/first.csv");
+  const std::string command = CommentLine(first, "command");
+  EXPECT_NE(command.find(" --map 't_s=time [s],psi_deg=heading (deg),x_m=x'\\''s pos [m],y_m=y $pos; [m],"
+                         "delta_deg=rudder [deg]' --from 2 --out "),
+            std::string::npos)
+      << command;
+  // Pasted into bash (with another output), the command line writes the same file.
+  const std::string rerun = Replaced(command, dir + "/first.csv", dir + "/second.csv");
+  ASSERT_NE(rerun, command);
+  Write(dir + "/rerun.txt", rerun);
+  const std::string shell = "cd \"" + testing::SourcePath("") + "\" && bash -c \"$(cat '" + dir + "/rerun.txt')\" > '" +
+                            dir + "/rerun.stdout' 2> '" + dir + "/rerun.stderr'";
+  ASSERT_EQ(std::system(shell.c_str()), 0) << ReadFile(dir + "/rerun.stderr");
+  const std::string second = ReadFile(dir + "/second.csv");
+  EXPECT_EQ(CommentLine(second, "command"), rerun);
+  EXPECT_EQ(Replaced(second, dir + "/second.csv", dir + "/first.csv"), first);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "shipfit/manoeuvres/simulate.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "shipfit/core/angles.h"
@@ -141,13 +142,23 @@ void RequireDecimalNumbers(CLI::App* app) {
   for (CLI::App* sub : app->get_subcommands([](CLI::App*) { return true; })) RequireDecimalNumbers(sub);
 }
 
+std::string ShellQuote(const std::string& argument) {
+  const auto plain = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::string("_-./=:@%+^#").find(c) != std::string::npos;
+  };
+  if (!argument.empty() && argument[0] != '#' && std::all_of(argument.begin(), argument.end(), plain)) return argument;
+  std::string quoted = "'";
+  for (char c : argument) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
 std::string CommandLine() { return g_command_line; }
 
 void SetCommandLine(int argc, char** argv) {
   g_command_line.clear();
   for (int i = 0; i < argc; ++i) {
     if (i > 0) g_command_line += ' ';
-    g_command_line += argv[i];
+    g_command_line += ShellQuote(argv[i]);
   }
 }
 

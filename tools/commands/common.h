@@ -73,7 +73,13 @@ CLI::Validator NumberRange(double lo, double hi, bool open_low = false, const st
 // (hexadecimal is not accepted: write it in decimal)". Call it once all options are registered.
 void RequireDecimalNumbers(CLI::App* app);
 
-// Joins argv into the command line that produced an output (for reports and comments).
+// `argument` as one word of a POSIX shell (sh, bash): unchanged when it is only letters, digits and
+// _ - . / = : @ % + ^ (and # not first); else in single quotes, an embedded ' written '\'' :
+// "t_s=t [s]" -> 't_s=t [s]', "it's" -> 'it'\''s', "" -> ''.
+std::string ShellQuote(const std::string& argument);
+
+// Joins argv into the command line that produced an output (for reports and comments), each
+// argument ShellQuote()d: pasted into a shell, it runs the same command.
 std::string CommandLine();
 void SetCommandLine(int argc, char** argv);
 
