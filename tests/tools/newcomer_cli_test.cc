@@ -200,5 +200,99 @@ TEST(NewcomerCli, TheCommandLineOfAnOutputRunsAgainAsWritten) {
   EXPECT_EQ(Replaced(second, dir + "/second.csv", dir + "/first.csv"), first);
 }
 
+// A copy of trials/mariner/turn35.csv with the cell of `column` in data row `row` (from 1) set to `value`;
+// the line number of that row in the file.
+int WriteWithCell(const std::string& path, const std::string& column, int row, const std::string& value) {
+  std::istringstream in(ReadFile(testing::SourcePath("trials/mariner/turn35.csv")));
+  std::string out, line;
+  int line_no = 0, data_row = -1, target_line = 0;
+  std::size_t column_index = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line[0] != '#' && data_row < 0) {
+      const std::string header = "," + line + ",";
+      const std::size_t at = header.find("," + column + ",");
+      column_index = static_cast<std::size_t>(std::count(header.begin(), header.begin() + static_cast<long>(at), ','));
+      data_row = 0;
+    } else if (line[0] != '#' && ++data_row == row) {
+      std::vector<std::string> cells;
+      std::istringstream fields(line);
+      std::string cell;
+      while (std::getline(fields, cell, ',')) cells.push_back(cell);
+      cells[column_index] = value;
+      line.clear();
+      for (std::size_t k = 0; k < cells.size(); ++k) line += (k ? "," : "") + cells[k];
+      target_line = line_no;
+    }
+    out += line + "\n";
+  }
+  Write(path, out);
+  return target_line;
+}
+
+TEST(NewcomerCli, ImplausiblePositionsAndSpeedsAreRefusedByEveryCommand) {
+  const std::string dir = testing::TempDir("newcomer_implausible");
+  const int line = WriteWithCell(dir + "/far.csv", "x_m", 100, "1e300");
+  const int fast_line = WriteWithCell(dir + "/fast.csv", "u_mps", 7, "2500");
+  const std::string far = dir + "/far.csv:" + std::to_string(line) + ": x_m 1e300 is not a plausible position";
+  const struct {
+    std::string args, expected;
+  } cases[] = {
+      {"characteristics --trial " + dir + "/far.csv --manoeuvre turn:35 --ship coefficients/mariner.xml --summary " +
+           dir + "/never.json",
+       far},
+      {"plot --run " + dir + "/far.csv --ship coefficients/mariner.xml --out " + dir + "/never.svg", far},
+      {"plot --run trials/mariner/turn35.csv --trial " + dir + "/fast.csv --ship coefficients/mariner.xml --out " + dir +
+           "/never.svg",
+       "fast.csv:" + std::to_string(fast_line) + ": u_mps 2500 is not a plausible speed (|u_mps| must be at most 1000 m/s)"},
+  };
+  for (const auto& c : cases) {
+    const Result r = Shipfit(c.args, dir);
+    EXPECT_EQ(r.code, 1) << c.args;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/never.json"));
+  EXPECT_FALSE(fs::exists(dir + "/never.svg"));
+}
+
+TEST(NewcomerCli, PlotRefusesARecordSpanningMoreThan1e7Seconds) {
+  const std::string dir = testing::TempDir("newcomer_span");
+  const std::string text = ReadFile(testing::SourcePath("trials/mariner/turn35.csv"));
+  const std::size_t last = text.rfind('\n', text.size() - 2) + 1;
+  Write(dir + "/long.csv", text.substr(0, last) + "1000000000000" + text.substr(text.find(',', last)));
+  const Result r = Shipfit("plot --run " + dir + "/long.csv --ship coefficients/mariner.xml --out " + dir + "/never.svg",
+                           dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("long.csv: --run: the record spans 1000000000000 s (t_s 0 to 1000000000000); a plot draws at "
+                       "most 1e7 s"),
+            std::string::npos)
+      << r.err;
+  EXPECT_LT(r.seconds, 10.0);
+  EXPECT_FALSE(fs::exists(dir + "/never.svg"));
+  const Result trial = Shipfit("plot --run trials/mariner/turn35.csv --trial " + dir + "/long.csv --out " + dir +
+                                   "/never.svg",
+                               dir, "trial");
+  EXPECT_NE(trial.err.find("long.csv: --trial: the record spans"), std::string::npos) << trial.err;
+  EXPECT_FALSE(fs::exists(dir + "/never.svg"));
+}
+
+TEST(NewcomerCli, DurationZeroIsUntilTheManoeuvreIsCompleteAndSaysSo) {
+  const std::string dir = testing::TempDir("newcomer_duration");
+  const Result help = Shipfit("simulate --help", dir, "help");
+  EXPECT_NE(help.out.find("0 = until the manoeuvre is complete"), std::string::npos) << help.out;
+  const std::string common = "simulate --ship coefficients/mariner.xml --manoeuvre zigzag:10/10 --out " + dir;
+  ASSERT_EQ(Shipfit(common + "/default.csv", dir, "default").code, 0);
+  ASSERT_EQ(Shipfit(common + "/zero.csv --duration 0", dir, "zero").code, 0);
+  const auto data = [](const std::string& path) {
+    const std::string text = ReadFile(path);
+    return text.substr(text.find("\nt_s,"));
+  };
+  EXPECT_EQ(data(dir + "/zero.csv"), data(dir + "/default.csv"));
+  const Result negative = Shipfit(common + "/never.csv --duration -1", dir, "negative");
+  EXPECT_NE(negative.code, 0);
+  EXPECT_NE(negative.err.find("--duration"), std::string::npos) << negative.err;
+  EXPECT_FALSE(fs::exists(dir + "/never.csv"));
+}
+
 }  // namespace
 }  // namespace shipfit

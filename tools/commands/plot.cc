@@ -91,6 +91,23 @@ RunScale ScaleOf(const PlotArgs& args, const Trajectory& run) {
   return scale;
 }
 
+// The longest record a figure draws: its time axis, outlines and characteristics take time in
+// proportion to the span (a last time of 1e12 s took minutes).
+constexpr double kMaxPlotSpan = 1e7;
+
+// A run or trial to draw (ReadTrajectoryCsv), its span at most kMaxPlotSpan.
+Trajectory ReadDrawn(const std::string& path, const std::string& option) {
+  RequireFile(path, option);
+  Trajectory record = ReadTrajectoryCsv(path);
+  const double span = record.t.back() - record.t.front();
+  if (span > kMaxPlotSpan) {
+    throw InputError(path + ": " + option + ": the record spans " + FormatDouble(span) + " s (t_s " +
+                     FormatDouble(record.t.front()) + " to " + FormatDouble(record.t.back()) +
+                     "); a plot draws at most 1e7 s: cut the record (shipfit import --from/--to)");
+  }
+  return record;
+}
+
 }  // namespace
 
 void RegisterPlot(CLI::App* cmd, PlotArgs* args) {
@@ -139,8 +156,7 @@ int RunPlot(const PlotArgs& args) {
   CheckOutputs(inputs, {{"--out", args.out}});
   if (kind == "tornado" || kind == "uncertainty") return PlotAnalysis(args, kind);
 
-  RequireFile(args.run, "--run");
-  const Trajectory run = ReadTrajectoryCsv(args.run);
+  const Trajectory run = ReadDrawn(args.run, "--run");
   constexpr double kMaxOutlines = 1000;
   if (args.outline_interval > 0 && (run.t.back() - run.t.front()) / args.outline_interval > kMaxOutlines) {
     throw InputError("--outline-interval " + FormatDouble(args.outline_interval) + " s would draw more than 1000 outlines over " +
@@ -148,10 +164,7 @@ int RunPlot(const PlotArgs& args) {
                      FormatDouble((run.t.back() - run.t.front()) / kMaxOutlines) + " s");
   }
   std::vector<Trajectory> trials;
-  for (const std::string& f : args.trials) {
-    RequireFile(f, "--trial");
-    trials.push_back(ReadTrajectoryCsv(f));
-  }
+  for (const std::string& f : args.trials) trials.push_back(ReadDrawn(f, "--trial"));
   const std::string spec_text = !args.manoeuvre.empty() ? args.manoeuvre : run.Comment("manoeuvre");
   std::optional<ManoeuvreSpec> spec;
   if (!spec_text.empty()) spec = ManoeuvreSpec::Parse(spec_text);

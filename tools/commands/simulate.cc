@@ -25,7 +25,8 @@ void RegisterSimulate(CLI::App* cmd, SimulateArgs* args) {
   cmd->add_option("--speed", args->speed, "Approach speed U0 in m/s, in (0, 100] (default: the ship's U0)")
       ->check(NumberRange(0.0, 100.0, /*open_low=*/true, "m/s"));
   cmd->add_option("--duration", args->duration,
-                  "Duration in s, at most 1e5 (default, or 0: until the manoeuvre is complete)")
+                  "Duration in s, at most 1e5; 0 = until the manoeuvre is complete (the default; a rudder "
+                  "table's last time)")
       ->check(NumberRange(0.0, 1e5, false, "s"));
   IntegratorOptions integrator;
   integrator.integrator = true;
