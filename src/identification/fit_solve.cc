@@ -1,5 +1,6 @@
 // The stages of Identify() (fit_problem.h): multiple shooting, then a single-shooting polish, or
 // single shooting alone, each solved by Ceres with options.solver.
+#include <chrono>
 #include <cstdio>
 #include <utility>
 
@@ -34,11 +35,35 @@ class ProgressPrinter : public ceres::IterationCallback {
   std::string stage_;
 };
 
+// Before a stage whose iterations will be long, the time of one (SolverSettings::time_iteration_above):
+// one residual and Jacobian evaluation, timed, its rejections not counted.
+void NoteIterationTime(FitData* data, ceres::Problem* problem) {
+  const IdentificationOptions& options = *data->options;
+  if (!options.verbose) return;
+  std::size_t samples = 0;
+  for (const TrialSamples& s : data->samples) samples += s.t.size();
+  const std::size_t free = static_cast<std::size_t>(data->free.size());
+  if (static_cast<double>(samples) * static_cast<double>(free) < options.solver.time_iteration_above) return;
+  ceres::Problem::EvaluateOptions evaluate;
+  evaluate.num_threads = options.threads;
+  double cost = 0.0;
+  ceres::CRSMatrix jacobian;
+  const int rejected = data->rejected.load();
+  const auto start = std::chrono::steady_clock::now();
+  problem->Evaluate(evaluate, &cost, nullptr, nullptr, &jacobian);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  data->rejected = rejected;
+  if (seconds <= options.solver.note_iteration_above_s) return;
+  std::fprintf(stderr, "note: one iteration will take about %.*f s (%zu samples, %zu free coefficients)\n",
+               seconds < 10.0 ? 1 : 0, seconds, samples, free);
+}
+
 // Builds and solves the problem of one stage; nodes hold the node states (placed when empty,
 // updated in place).
 std::unique_ptr<ceres::Problem> SolveStage(FitData* data, bool multiple, std::vector<double>* theta, NodeStates* nodes,
                                            NodeSamples* node_samples, ceres::Solver::Summary* out) {
   auto problem = BuildFitProblem(data, multiple, theta, nodes, node_samples);
+  NoteIterationTime(data, problem.get());
   const IdentificationOptions& options = *data->options;
   const SolverSettings& settings = options.solver;
   ceres::Solver::Options so;

@@ -171,6 +171,38 @@ TEST(Identify, SolverSettingsReachTheSolver) {
   EXPECT_GE(loose.final_cost, tight.final_cost);
 }
 
+// A long fit notes the time of an iteration before it starts; an ordinary one prints no note.
+TEST(Identify, ALongFitNotesTheTimeOfAnIteration) {
+  Mariner m;
+  const std::vector<Trial> trials = {SyntheticTrial(m.model, m.model.parameters(), "zigzag:20/20", 120, kNoise, 3)};
+  FitConfig config;
+  config.free = {"Yv", "Nr", "Nd"};
+  auto fit_stderr = [&](const SolverSettings& solver) {
+    IdentificationOptions options;
+    options.shooting = ShootingType::kSingle;
+    options.solver = solver;
+    options.max_iterations = 2;
+    std::vector<double> p = m.model.parameters();
+    IdentificationSummary summary;
+    ::testing::internal::CaptureStderr();
+    Identify(m.model, trials, config, options, &p, &summary);
+    return ::testing::internal::GetCapturedStderr();
+  };
+  const std::string ordinary = fit_stderr(SolverSettings());
+  EXPECT_NE(ordinary.find("[single] iter"), std::string::npos) << ordinary;
+  EXPECT_EQ(ordinary.find("note: one iteration"), std::string::npos) << ordinary;
+  SolverSettings always;  // every fit "long": the note, before the first iteration
+  always.time_iteration_above = 0.0;
+  always.note_iteration_above_s = -1.0;
+  const std::string noted = fit_stderr(always);
+  const std::size_t note = noted.find("note: one iteration will take about ");
+  ASSERT_NE(note, std::string::npos) << noted;
+  EXPECT_LT(note, noted.find("[single] iter")) << noted;
+  EXPECT_NE(noted.find(" s (" + std::to_string(trials[0].data.size()) + " samples, 3 free coefficients)\n"),
+            std::string::npos)
+      << noted;
+}
+
 // The common sea-trial case: DGPS positions and compass heading only.
 TEST(Identify, FitsFromPositionsAndHeadingOnly) {
   Mariner m;

@@ -128,6 +128,13 @@ struct SolverSettings {
   // 1e-8 carry ~1e-4 relative noise.
   double gradient_check_relative_precision = 1e-3;
   double gradient_check_numeric_derivative_relative_step_size = 1e-7;
+  // A long fit says so before it starts (IdentificationOptions::verbose): when samples x free
+  // coefficients of a stage reach time_iteration_above (about 0.4 s an iteration for the Mariner on
+  // one core), one residual and Jacobian evaluation is timed, and when it takes more than
+  // note_iteration_above_s "note: one iteration will take about N s (M samples, K free
+  // coefficients)" goes to stderr. Ordinary fits evaluate nothing extra.
+  double time_iteration_above = 5e5;
+  double note_iteration_above_s = 3.0;
 };
 
 struct IdentificationOptions {
