@@ -294,5 +294,16 @@ TEST(NewcomerCli, DurationZeroIsUntilTheManoeuvreIsCompleteAndSaysSo) {
   EXPECT_FALSE(fs::exists(dir + "/never.csv"));
 }
 
+// An ordinary fit prints no note on the time of an iteration (a long one does: identify_test.cc).
+TEST(NewcomerCli, AnOrdinaryFitPrintsNoIterationTimeNote) {
+  const std::string dir = testing::TempDir("newcomer_fit_note");
+  const Result r = Shipfit("fit --ship coefficients/mariner.xml --trial trials/mariner/zigzag20.csv --free Nr,Nd --out " +
+                               dir + "/tuned.xml",
+                           dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("iter   0"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("note: one iteration"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace shipfit
