@@ -49,6 +49,7 @@ def main(argv=None) -> int:
     parser.add_argument("--turns", type=int, default=20000, help="Monte-Carlo samples (Mariner turn:35)")
     parser.add_argument("--chunk", type=int, default=1000, help="samples per task")
     parser.add_argument("--jobs", type=int, default=200, help="fleet jobs (Mariner, 3 coefficients, one trial)")
+    parser.add_argument("--jobs-per-task", type=int, default=4, help="fleet jobs per task of the batched run")
     parser.add_argument("--noop", type=int, default=500, help="empty tasks for the overhead per task")
     parser.add_argument("--scan", default="25,100,250,1000", help="chunk sizes for the overhead scan (2 workers)")
     parser.add_argument("--scan-turns", type=int, default=4000, help="samples per point of the scan")
@@ -94,6 +95,13 @@ def main(argv=None) -> int:
             run["fleet_values_equal_serial"] = [[c["value"] for c in r["report"]["coefficients"]] for r in fleet] == \
                 [[c["value"] for c in r["report"]["coefficients"]] for r in serial_fleet]
             run["fleet_timing"] = {k: v for k, v in timing.items() if k != "per_task"}
+            if args.jobs_per_task > 1:
+                t0 = time.perf_counter()
+                fleet = sd.fit_many(jobs, client=client, timing=timing, jobs_per_task=args.jobs_per_task)
+                run["fleet_batched_s"] = time.perf_counter() - t0
+                run["fleet_batched_timing"] = {k: v for k, v in timing.items() if k != "per_task"}
+                log(f"  fleet, {args.jobs_per_task} jobs per task: {run['fleet_batched_s']:.2f} s, efficiency "
+                    f"{timing['efficiency']:.3f}, {timing['overhead_ms_per_task']:.1f} ms/task elsewhere")
             if workers == 2 and args.scan:
                 run["scan"] = []
                 for size in [int(s) for s in args.scan.split(",")]:
@@ -116,6 +124,9 @@ def main(argv=None) -> int:
         out["mc_throughput_ratio"] = runs[1]["mc_s"] / runs[2]["mc_s"]
         out["fleet_throughput_ratio"] = runs[1]["fleet_s"] / runs[2]["fleet_s"]
         log(f"2 vs 1 worker: MC x{out['mc_throughput_ratio']:.2f}, fleet x{out['fleet_throughput_ratio']:.2f}")
+        if "fleet_batched_s" in runs[1] and "fleet_batched_s" in runs[2]:
+            out["fleet_batched_throughput_ratio"] = runs[1]["fleet_batched_s"] / runs[2]["fleet_batched_s"]
+            log(f"  fleet batched: x{out['fleet_batched_throughput_ratio']:.2f}")
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
             json.dump(out, f, indent=1)

@@ -9,6 +9,7 @@
 #include "parallel_for.h"
 #include "shipfit/analysis/manoeuvre_characteristics.h"
 #include "shipfit/characteristics/pullout.h"
+#include "shipfit/characteristics/stopping.h"
 #include "shipfit/characteristics/turning.h"
 #include "shipfit/characteristics/zigzag.h"
 #include "shipfit/core/enum_table.h"
@@ -82,6 +83,7 @@ const std::vector<KnownKeys>& AllKnownKeys() {
     add("turning circles", TurningToJson(TurningCharacteristics()));
     add("zigzags", ZigzagToJson(ZigzagCharacteristics()));
     add("pull-outs", PullOutToJson(PullOutCharacteristics()));
+    add("stopping manoeuvres", StoppingToJson(StoppingCharacteristics()));
     add("spirals", Json::Object().Set("hold_s", 0.0).Set("steps", Json::Array()));
     add("rudder tables", Json::Object().Set("duration_s", 0.0).Set("final_heading_change_deg", 0.0));
     return out;

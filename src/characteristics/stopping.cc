@@ -65,7 +65,8 @@ void ComputeStopping(const Trajectory& trajectory, const StoppingInput& input, S
   double prev_t = input.order_time, prev_u = u_order;
   for (; i < t.size(); ++i) {
     if (!std::isfinite(u[i])) continue;
-    if (u[i] <= threshold) {
+    // (A simulation that ends at the stop records u there to the event location's accuracy.)
+    if (u[i] <= threshold + 1e-6 * out.approach_speed) {
       const double w = prev_u > u[i] ? (prev_u - threshold) / (prev_u - u[i]) : 1.0;
       t_stop = prev_t + std::clamp(w, 0.0, 1.0) * (t.t[i] - prev_t);
       out.stop_criterion = "speed below " + internal::FormatNumber(100.0 * input.stop_fraction) +
@@ -137,8 +138,8 @@ Json StoppingToJson(const StoppingCharacteristics& r) {
   j.Set("track_reach_L", RatioOrNull(r.track_reach, l));
   j.Set("lateral_deviation_L", RatioOrNull(r.lateral_deviation, l));
   j.Set("stop_criterion", r.stop_criterion);
-  const CriterionCheck& c = r.imo.front();
-  j.Set("imo_stopping_pass", c.evaluated ? Json(c.pass) : Json());
+  const bool evaluated = !r.imo.empty() && r.imo.front().evaluated;
+  j.Set("imo_stopping_pass", evaluated ? Json(r.imo.front().pass) : Json());
   j.Set("imo", CriteriaToJson(r.imo));
   j.Set("notes", internal::StringsToJson(r.notes));
   return j;

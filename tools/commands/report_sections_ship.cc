@@ -71,12 +71,18 @@ std::string ShipSection(const Context& c) {
     if (it == sources.end()) sources.push_back(s), it = sources.end() - 1;
     return "[" + std::to_string(it - sources.begin() + 1) + "]";
   };
-  h += "<h3>Coefficient set <code>" + Esc(set.name) + "</code></h3>\n<p>" +
-       Esc(EnumToString(kModelKindTable, set.model)) + " model, " +
-       Esc(EnumToString(kSpeedNormalisationTable, set.normalisation)) + " speed normalisation, " +
-       Esc(EnumToString(kRigidBodyTermsTable, set.rigid_body)) + " rigid-body terms, rudder data positive to " +
-       Esc(EnumToString(kRudderSignTable, set.rudder_sign)) + "; prime (non-dimensional) values as stored in the "
-       "database" + (c.has_fit ? ", with the fitted values of this study" : "") + ".</p>\n";
+  // The Abkowitz family states its normalisation and conventions; the MMG families have fixed ones.
+  const FamilyTraits& family = TraitsOf(set.model);
+  const std::string kind =
+      family.abkowitz_terms
+          ? Esc(EnumToString(kModelKindTable, set.model)) + " model, " +
+                Esc(EnumToString(kSpeedNormalisationTable, set.normalisation)) + " speed normalisation, " +
+                Esc(EnumToString(kRigidBodyTermsTable, set.rigid_body)) + " rigid-body terms, rudder data positive to " +
+                Esc(EnumToString(kRudderSignTable, set.rudder_sign))
+          : "family " + Esc(family.description) + ", rudder positive to starboard";
+  h += "<h3>Coefficient set <code>" + Esc(set.name) + "</code></h3>\n<p>" + kind +
+       "; prime (non-dimensional) values as stored in the database" +
+       (c.has_fit ? ", with the fitted values of this study" : "") + ".</p>\n";
   // The fitted values in the set's own convention, as FIT.json writes them.
   const std::vector<FittedCoefficient> stored = FittedCoefficients(*c.db_model, c.fit);
   std::map<std::string, const FittedCoefficient*> fitted;
@@ -130,6 +136,10 @@ std::string Glance(const Context& c) {
     if (m.m->spec.type == ManoeuvreType::kTurn) {
       body = "advance " + WithUnit(JNum(j, "advance_m"), "m") + ", tactical diameter " +
              WithUnit(JNum(j, "tactical_diameter_m"), "m") + " (" + Num(JNum(j, "tactical_diameter_L"), 3) + " L)";
+    } else if (m.m->spec.type == ManoeuvreType::kStop) {
+      body = "head reach " + WithUnit(JNum(j, "head_reach_m"), "m") + ", track reach " +
+             WithUnit(JNum(j, "track_reach_m"), "m") + " (" + Num(JNum(j, "track_reach_L"), 3) + " L), stopped in " +
+             WithUnit(JNum(j, "time_to_stop_s"), "s");
     } else if (m.m->spec.type == ManoeuvreType::kZigzag) {
       const Json& os = j["overshoots_deg"];
       body = "overshoots ";
