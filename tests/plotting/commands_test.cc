@@ -165,5 +165,19 @@ TEST(ReportCommand, ReportsAnMmgStudy) {
   EXPECT_NE(html.find("data-plot=\"tornado-1-turn-35\""), std::string::npos);
 }
 
+// The harbour family's study (docs/harbour.md): the crash stop's card, its characteristics and IMO check, and the
+// analyses of the stopping distances.
+TEST(ReportCommand, ReportsAHarbourStudyWithItsCrashStop) {
+  const std::string dir = testing::TempDir("report_harbour");
+  const Result r = Shipfit("report --study trials/esso-osaka-study.xml --out " + dir + "/esso.html --quiet", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = ReadFile(dir + "/esso.html");
+  EXPECT_NE(html.find("stopping: propeller to -8 rps in 5 s, rudder amidships"), std::string::npos);
+  EXPECT_NE(html.find("head reach 12.19"), std::string::npos);
+  EXPECT_NE(html.find("family mmg-harbour"), std::string::npos);
+  EXPECT_NE(html.find("track reach is most sensitive to"), std::string::npos);
+  EXPECT_EQ(html.find("instantaneous speed normalisation"), std::string::npos);  // not an Abkowitz set
+}
+
 }  // namespace
 }  // namespace shipfit
