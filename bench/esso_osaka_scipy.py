@@ -13,7 +13,9 @@ exactly as docs/harbour.md (the shipfit contract) states it, used to
     a 120 s crash stop, as a baseline for shipfit's C++ integrators, and report the steady approach
     speed and the crash-stop characteristics (``time``);
   * check the closed-form cross-flow integrals against brute-force quadrature and the direction facts
-    stated in docs/harbour.md (``selfcheck``).
+    stated in docs/harbour.md (``selfcheck``);
+  * write a SYNTHETIC campaign of nine noisy free-running records with an unmodelled rudder offset
+    (``campaign OUTDIR``; trials/esso-campaign, docs/campaign.md).
 
 Requirements: Python 3 with numpy and scipy. On Debian: ``apt-get install python3-scipy
 python3-numpy`` and run with ``/usr/bin/python3 bench/esso_osaka_scipy.py`` (the pyenv python3 on PATH
@@ -98,11 +100,29 @@ Reference runs (all start at x0 = y0 = psi = 0 with u > 0, v_m = r = 0; U0 = 0.3
 Timing: solve_ivp(method="RK45", rtol=1e-6, atol=1e-6*[U0, U0, U0/L, L, L, 1]) with constant inputs,
 U0 = the steady straight-ahead speed at n = 8 rps, delta = 0, U_T = 0 (found with brentq).
 
+Campaign (``campaign OUTDIR``)
+------------------------------
+Nine free-running records at 10 Hz, 125-150 s, all ahead at constant revolutions (8-10 rps), each from
+the steady straight approach at its n (u = the speed with X = 0, v_m = r = 0, at the origin on heading
+0) with the execute at t = 5 s: turns +-35 and +-20 deg, zigzags +-10/10 and +-20/20 switched when the
+simulated heading change from the execute reaches the check, and a random-steering record (orders
+uniform in +-25 deg held 4-12 s). The rudder moves at 20 deg/s (the ship's rudder_rate_max_degps).
+Unmodelled asymmetry: the ACTUAL rudder is the recorded delta_deg + 1.0 deg (a rudder zero offset the
+file does not show). Correlated noise: stationary AR(1) with correlation 0.95 between 0.1 s samples on
+x, y (sigma 0.05 m), psi (0.3 deg), u, v (0.005 m/s), r (0.1 deg/s); delta_deg and n_rps are exact.
+Calm air: the air of the ship's own motion acts (docs/harbour.md). DOP853 rtol 1e-10 per sample, fixed
+seeds (numpy default_rng([20260622, record index])): the files are the same on every run. Columns
+t_s,x_m,y_m,psi_deg,u_mps,v_mps,r_degps,delta_deg,n_rps with # manoeuvre: (not for the random record)
+and # execute_time_s:; OUTDIR/campaign.json lists per record the inputs, the truth's speeds, headings,
+drift, zigzag switch times and overshoots and the realised noise RMS.
+
 Usage
 -----
   esso_osaka_scipy.py generate OUTDIR     six reference runs (turn35, zigzag20, crashstop,
                                           lowspeed_reversing, drift, berthing) as trial CSV files
   esso_osaka_scipy.py selfcheck           quadrature and direction checks, PASS/FAIL per check
+  esso_osaka_scipy.py campaign OUTDIR     nine noisy records (turns +-35, +-20; zigzags +-10/10,
+                                          +-20/20; random steering) and campaign.json, below
   esso_osaka_scipy.py time [--repeat N]   best-of-N RK45 timings as JSON, with the steady approach
                                           speed and the crash-stop characteristics
 """
@@ -891,7 +911,7 @@ def cmd_campaign(outdir):
         u = states[:, 0]
         psi_exec = truth[int(round(CAMPAIGN_EXECUTE_S / DT)), 2]
         info.update({
-            "rows": len(t), "nfev": nfev, "wall_s": round(wall, 2),
+            "rows": len(t), "nfev": nfev,
             "u_min_mps": float(u.min()), "u_end_mps": float(u[-1]),
             "heading_at_execute_deg": float(psi_exec),
             "heading_end_deg": float(truth[-1, 2]),
@@ -911,7 +931,7 @@ def cmd_campaign(outdir):
                 peaks.append(float(seg.max() if dpsi[a] > 0 else seg.min()))
             info["overshoots_deg"] = [round(abs(p) - check, 3) for p in peaks]
         summary["records"][name] = info
-        print("%-10s %s" % (name, json.dumps({k: info[k] for k in info if k not in ("noise_rms",)})))
+        print("%-10s %s (%.1f s)" % (name, json.dumps({k: info[k] for k in info if k != "noise_rms"}), wall))
         sys.stdout.flush()
     with open(os.path.join(outdir, "campaign.json"), "w") as fh:
         json.dump(summary, fh, indent=2)

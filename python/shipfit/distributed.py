@@ -143,11 +143,11 @@ def _worker_id() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-def _timed(func: Callable[..., Any], *args: Any) -> Tuple[Any, float, str]:
-    """Runs one task: (result, seconds, worker)."""
-    t0 = time.perf_counter()
+def _timed(func: Callable[..., Any], *args: Any) -> Tuple[Any, float, str, float]:
+    """Runs one task: (result, seconds, worker, CPU seconds of the task's thread)."""
+    t0, c0 = time.perf_counter(), time.thread_time()
     result = func(*args)
-    return result, time.perf_counter() - t0, _worker_id()
+    return result, time.perf_counter() - t0, _worker_id(), time.thread_time() - c0
 
 
 class _ProgressLine:
@@ -177,9 +177,10 @@ class _ProgressLine:
         sys.stderr.flush()
 
 
-def _timing_summary(name: str, records: Sequence[Tuple[float, str]], wall: float, slots: int) -> Dict[str, Any]:
+def _timing_summary(name: str, records: Sequence[Tuple[float, str, float]], wall: float, slots: int) -> Dict[str, Any]:
     seconds = sorted(r[0] for r in records)
     busy = math.fsum(seconds)
+    cpu = math.fsum(r[2] for r in records)
     n = len(seconds)
     summary = {
         "name": name,
@@ -188,6 +189,9 @@ def _timing_summary(name: str, records: Sequence[Tuple[float, str]], wall: float
         "workers_used": len({r[1] for r in records}),
         "wall_s": wall,
         "busy_s": busy,
+        # CPU time of the tasks' threads: below busy_s when other processes share the cores.
+        "cpu_s": cpu,
+        "cpu_share": cpu / busy if busy > 0 else None,
         "task_ms": {
             "min": 1e3 * seconds[0] if n else None,
             "median": 1e3 * float(np.median(seconds)) if n else None,
@@ -197,7 +201,7 @@ def _timing_summary(name: str, records: Sequence[Tuple[float, str]], wall: float
         # Worker time not spent in a task (scheduling, transfer, serialisation, idle at the end).
         "overhead_ms_per_task": 1e3 * (wall * slots - busy) / n if n else None,
         "efficiency": busy / (wall * slots) if n and wall > 0 else None,
-        "per_task": [{"seconds": s, "worker": w} for s, w in records],
+        "per_task": [{"seconds": s, "worker": w, "cpu_s": c} for s, w, c in records],
     }
     return summary
 
@@ -209,7 +213,8 @@ def _format_timing(t: Mapping[str, Any]) -> str:
     return (f"{t['name']}: {t['tasks']} tasks on {t['workers_used']} of {t['slots']} worker slots in "
             f"{t['wall_s']:.2f} s; task {ms['mean']:.1f} ms mean (min {ms['min']:.1f}, median "
             f"{ms['median']:.1f}, max {ms['max']:.1f}); busy {100 * t['efficiency']:.1f} % of the worker time, "
-            f"{t['overhead_ms_per_task']:.1f} ms per task elsewhere (scheduling, transfer, idle)")
+            f"{t['overhead_ms_per_task']:.1f} ms per task elsewhere (scheduling, transfer, idle); the tasks got "
+            f"{100 * (t['cpu_share'] or 0):.0f} % of a core")
 
 
 def _connect(client: Any):
@@ -239,7 +244,7 @@ def _run(
     n = len(args)
     results: List[Any] = [None] * n
     have = [False] * n
-    records: List[Tuple[float, str]] = [(0.0, "")] * n
+    records: List[Tuple[float, str, float]] = [(0.0, "", 0.0)] * n
     line = _ProgressLine(name, n, progress)
     t0 = time.perf_counter()
     client, owned = _connect(client)
@@ -253,10 +258,10 @@ def _run(
             if on_error is None:
                 raise exc
             results[i] = on_error(i, exc)
-            records[i] = (0.0, "")
+            records[i] = (0.0, "", 0.0)
         else:
-            results[i], seconds, worker = outcome
-            records[i] = (seconds, worker)
+            results[i], seconds, worker, cpu = outcome
+            records[i] = (seconds, worker, cpu)
         have[i] = True
         done += 1
         line.update(done)

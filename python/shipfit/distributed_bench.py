@@ -69,12 +69,16 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     serial_mc = sd.uncertainty(ship, samples=args.turns, chunk_size=args.chunk, timing=t, **mc)
     out["serial_mc_s"] = time.perf_counter() - t0
-    log(f"serial MC: {args.turns} turns {out['serial_mc_s']:.2f} s ({1e6 * out['serial_mc_s'] / args.turns:.0f} us/turn)")
+    out["serial_mc_cpu_s"] = t["cpu_s"]
+    log(f"serial MC: {args.turns} turns {out['serial_mc_s']:.2f} s ({1e6 * out['serial_mc_s'] / args.turns:.0f} us/turn, "
+        f"CPU {out['serial_mc_cpu_s']:.2f} s)")
     jobs = _fleet_jobs(args.source, args.jobs)
     t0 = time.perf_counter()
-    serial_fleet = sd.fit_many(jobs)
+    serial_fleet = sd.fit_many(jobs, timing=t)
     out["serial_fleet_s"] = time.perf_counter() - t0
-    log(f"serial fleet: {args.jobs} fits {out['serial_fleet_s']:.2f} s ({1e3 * out['serial_fleet_s'] / args.jobs:.1f} ms/fit)")
+    out["serial_fleet_cpu_s"] = t["cpu_s"]
+    log(f"serial fleet: {args.jobs} fits {out['serial_fleet_s']:.2f} s ({1e3 * out['serial_fleet_s'] / args.jobs:.1f} ms/fit, "
+        f"CPU {out['serial_fleet_cpu_s']:.2f} s)")
 
     for workers in [int(w) for w in args.workers.split(",")]:
         cluster, client = _cluster(workers)
@@ -114,8 +118,10 @@ def main(argv=None) -> int:
                         f"{timing['efficiency']:.3f}, {timing['overhead_ms_per_task']:.1f} ms/task elsewhere")
             out["runs"][workers] = run
             log(f"{workers} worker(s): noop {run['noop_ms_per_task']:.2f} ms/task; MC {run['mc_s']:.2f} s "
-                f"(efficiency {run['mc_timing']['efficiency']:.3f}, equal serial: {run['mc_equal_serial']}); fleet "
-                f"{run['fleet_s']:.2f} s (efficiency {run['fleet_timing']['efficiency']:.3f}, {run['fleet_ok']} ok)")
+                f"(efficiency {run['mc_timing']['efficiency']:.3f}, CPU share {run['mc_timing']['cpu_share']:.2f}, "
+                f"equal serial: {run['mc_equal_serial']}); fleet {run['fleet_s']:.2f} s (efficiency "
+                f"{run['fleet_timing']['efficiency']:.3f}, CPU share {run['fleet_timing']['cpu_share']:.2f}, "
+                f"{run['fleet_ok']} ok)")
         finally:
             client.close()
             cluster.close()

@@ -202,6 +202,7 @@ const std::vector<RangeRow>& RangeTable(Family f) {
       {"k0", {0.0, kInf, "the open-water thrust at J = 0 is positive"}},
       {"xP", {-1.0, 0.0, "the propeller lies aft of midship, on the hull: x'_P in [-1, 0]"}},
       {"xH", {-1.0, 0.0, "the rudder-induced hull force acts aft of midship: x'_H in [-1, 0]"}},
+      {"xR", {-1.0, 0.0, "the rudder lies aft of midship, on the hull: x'_R in [-1, 0]"}},
       {"lR", {-kInf, 0.0, "the effective rudder lever lies aft (negative)"}},
       {"gammaRneg", {0.0, 1.0, "the hull straightens the flow to the rudder: gamma_R in (0, 1)"}},
       {"gammaRpos", {0.0, 1.0, "the hull straightens the flow to the rudder: gamma_R in (0, 1)"}},

@@ -7,6 +7,7 @@
 #include <map>
 #include <thread>
 
+#include "shipfit/coefficients/schema.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
 #include "shipfit/core/threads.h"
@@ -87,9 +88,13 @@ void RunFold(const Database& database, const std::string& ship_id, const std::st
     fold->converged = result.summary.converged;
     fold->message = result.summary.message;
     fold->fitted = result.fitted;
+    const Family family = FamilyOf(database.FindShip(ship_id).FindSet(set_name).model);
     for (const FittedCoefficient& f : result.fitted) {
       fold->free.push_back(f.name);
       if (f.at_bound) fold->at_bound.push_back(f.name);
+      const std::optional<PhysicalRange> range = PhysicalRangeOf(family, f.name);
+      const double tol = 1e-9 * std::max(1.0, std::abs(f.value));
+      if (range && (f.value < range->lower - tol || f.value > range->upper + tol)) fold->out_of_range.push_back(f.name);
     }
     const Ship& ship = database.FindShip(ship_id);
     const auto start_model = BuildModel(ship, ship.FindSet(set_name), ModelOptions());
@@ -112,12 +117,11 @@ std::string Verdict(const CrossValidationResult& r, std::size_t k, int folds_run
                   r.verdict_horizon);
     return buf;
   }
-  const char* how = r.improves ? "improves" : "does NOT improve";
+  const char* how = f.endpoint_mse_m2 < s.endpoint_mse_m2 ? "improves" : "does NOT improve";
   std::snprintf(buf, sizeof(buf),
                 "the fit %s the held-out %g s endpoint MSE: %.3g m^2 (start) -> %.3g m^2 (fitted), better in %d of %d "
-                "folds%s",
-                how, r.verdict_horizon, s.endpoint_mse_m2, f.endpoint_mse_m2, r.folds_improved, folds_run,
-                r.improves ? "" : ": do not hand over the fitted model");
+                "folds",
+                how, r.verdict_horizon, s.endpoint_mse_m2, f.endpoint_mse_m2, r.folds_improved, folds_run);
   return buf;
 }
 
@@ -156,6 +160,7 @@ Json FoldResult::ToJson() const {
       .Set("message", message)
       .Set("free", Strings(free))
       .Set("at_bound", Strings(at_bound))
+      .Set("out_of_range", Strings(out_of_range))
       .Set("coefficients", coefficients)
       .Set("start", Horizons(start))
       .Set("fitted", Horizons(after));
@@ -267,20 +272,38 @@ void RunCrossValidation(const Database& database, const std::string& ship_id, co
   result->after = Pool(prediction.horizons, all_fitted);
   const std::size_t k = VerdictIndex(prediction.horizons);
   result->verdict_horizon = prediction.horizons[k];
-  int folds_run = 0;
-  bool out_of_range = false;
+  int folds_run = 0, folds_at_bound = 0, folds_out = 0;
+  std::vector<std::string> out_names;
   for (const FoldResult& f : result->folds) {
     if (f.start.size() <= k || f.after.size() <= k) continue;
     ++folds_run;
     if (f.after[k].endpoint_mse_m2 < f.start[k].endpoint_mse_m2) ++result->folds_improved;
-    out_of_range = out_of_range || !f.at_bound.empty();
+    folds_at_bound += f.at_bound.empty() ? 0 : 1;
+    folds_out += f.out_of_range.empty() ? 0 : 1;
+    for (const std::string& n : f.out_of_range) {
+      if (std::find(out_names.begin(), out_names.end(), n) == out_names.end()) out_names.push_back(n);
+    }
   }
-  result->improves = folds_run > 0 && result->after[k].endpoint_mse_m2 < result->start[k].endpoint_mse_m2;
+  // Diverged windows are left out of the MSE: more of them after the fit is a worse model, whatever the MSE says.
+  const bool more_diverged = result->after[k].diverged > result->start[k].diverged;
+  result->improves = folds_run > 0 && result->after[k].endpoint_mse_m2 < result->start[k].endpoint_mse_m2 &&
+                     !more_diverged && folds_out == 0;
   result->verdict = Verdict(*result, k, folds_run);
-  if (out_of_range) {
-    result->verdict += "; some folds end at a bound of the physical ranges (see at_bound): those coefficients are not "
-                       "determined by the trials";
+  if (more_diverged) {
+    result->verdict += "; " + std::to_string(result->after[k].diverged) + " held-out windows diverge with the fitted "
+                       "model (" + std::to_string(result->start[k].diverged) + " with the start), left out of its MSE";
   }
+  if (folds_out > 0) {
+    std::string names;
+    for (const std::string& n : out_names) names += (names.empty() ? "" : ", ") + n;
+    result->verdict += "; coefficients outside their physical ranges in " + std::to_string(folds_out) + " of " +
+                       std::to_string(folds_run) + " folds (" + names + ")";
+  }
+  if (folds_at_bound > 0) {
+    result->verdict += "; " + std::to_string(folds_at_bound) + " folds end at a bound of the physical ranges (see "
+                       "at_bound): those coefficients are not determined by the trials";
+  }
+  if (!result->improves) result->verdict += ": do not hand over the fitted model";
 }
 
 }  // namespace shipfit

@@ -110,7 +110,7 @@ here = sys.argv[1]
 INF = math.inf
 RANGES = {"Yv": (-INF, 0), "Nr": (-INF, 0), "R0": (0, INF), "mx": (0, INF), "my": (0, INF),
           "Jz": (0, INF), "tP": (0, 1), "wP0": (0, 1), "tR": (0, 1), "aH": (0, 1), "k0": (0, INF),
-          "xP": (-1, 0), "xH": (-1, 0), "lR": (-INF, 0), "gammaRneg": (0, 1), "gammaRpos": (0, 1),
+          "xP": (-1, 0), "xH": (-1, 0), "xR": (-1, 0), "lR": (-INF, 0), "gammaRneg": (0, 1), "gammaRpos": (0, 1),
           "epsilon": (0, INF), "kappa": (0, INF), "falpha": (0, INF)}
 out = []
 ref = json.load(open(os.path.join(here, "reference.json")))

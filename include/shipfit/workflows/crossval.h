@@ -39,6 +39,7 @@ struct FoldResult {
   std::string message;                         // the fit's message, or the error that stopped the fold
   std::vector<std::string> free;               // the fitted coefficients (the chosen subset with --free auto)
   std::vector<std::string> at_bound;
+  std::vector<std::string> out_of_range;       // fitted outside their physical range (possible with --no-default-bounds)
   std::vector<FittedCoefficient> fitted;
   std::vector<HorizonSummary> start, after;    // held-out windows per horizon: start model, fitted model
   Json ToJson() const;
@@ -49,7 +50,7 @@ struct CrossValidationResult {
   std::vector<HorizonSummary> start, after;  // over the windows of every fold
   double verdict_horizon = 0.0;              // [s] the horizon of the verdict (the one closest to 60 s)
   int folds_improved = 0;                    // folds whose fitted endpoint MSE at that horizon is below the start's
-  bool improves = false;                     // overall fitted MSE below the start's and no fold out of range
+  bool improves = false;  // pooled fitted MSE below the start's, no more diverged windows, nothing out of range
   std::string verdict;
   Json ToJson() const;                       // CV.json
   std::string Table() const;
