@@ -659,7 +659,8 @@ PYBIND11_MODULE(_shipfit, m) {
           "value", [](const Coefficient& c) { return c.quantity.value; },
           [](Coefficient& c, double v) {
             if (!std::isfinite(v)) throw InputError("coefficient '" + c.name + "': the value must be finite");
-            c.quantity = Quantity::FromValue(v);
+            // The fewest digits that read back as the value (Python's repr), not a fixed 15 or 17.
+            c.quantity = Quantity{ShortestDecimal(v), v};
           },
           "The value in the set's own convention; setting it writes the shortest round-trip text.")
       .def_property(

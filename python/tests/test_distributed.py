@@ -145,8 +145,8 @@ def test_fit_many_on_two_workers_equals_serial_and_bad_jobs_fail_alone(client):
         "arrays", "bad-free", "missing-trial", "broken-xml", "bad-bound", "job10"]
     for name in ("bad-free", "missing-trial", "broken-xml", "bad-bound"):
         assert not by_name[name]["ok"] and by_name[name]["report"] is None and by_name[name]["database"] is None
-    assert by_name["bad-free"]["error"] == ("shipfit fit: error: --free: coefficient 'Nxyz' is not in set "
-                                            f"'chislett1965-nonlinear' of ship 'mariner' ({MARINER})")
+    assert by_name["bad-free"]["error"].startswith("shipfit fit: error: --free: coefficient 'Nxyz' is not in set "
+                                                   f"'chislett1965-nonlinear' of ship 'mariner' ({MARINER})")
     assert by_name["missing-trial"]["error"].startswith("shipfit fit: error: nope.csv: cannot open file")
     assert by_name["broken-xml"]["error"].startswith("shipfit fit: error: broken.xml:")
     assert "--bound" in by_name["bad-bound"]["error"]

@@ -135,6 +135,15 @@ std::string UnknownNameHint(const std::string& name, const std::vector<std::stri
          JoinNames(names) + ")";
 }
 
+std::string ShortestDecimal(double value) {
+  char buffer[64];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
+}
+
 std::string FormatDouble(double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.15g", value);

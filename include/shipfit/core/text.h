@@ -22,6 +22,9 @@ bool ParseDecimal(const std::string& text, double* value);
 // whatever its magnitude.
 bool IsDecimalNumber(const std::string& text);
 
+// The shortest decimal text that reads back as exactly `value` (at most 17 significant digits), as
+// Python's repr: 1/3 -> "0.3333333333333333", 0.0467 -> "0.0467".
+std::string ShortestDecimal(double value);
 // Formats a double so that it reads back to the same value (shortest of %.15g / %.17g).
 std::string FormatDouble(double value);
 
