@@ -48,7 +48,7 @@ import numpy as np
 import shipfit
 from shipfit import Database, InputError, Run, Trial
 
-__all__ = ["crossval", "fit_many", "sweep", "uncertainty", "main"]
+__all__ = ["crossval", "fit_many", "sweep", "uncertainty", "local_cluster", "main"]
 
 #: Progress: False (silent), True (a progress line and the timing summary on stderr), or a
 #: callable ``progress(done, total)`` called on the client as results arrive.
@@ -215,6 +215,27 @@ def _format_timing(t: Mapping[str, Any]) -> str:
             f"{ms['median']:.1f}, max {ms['max']:.1f}); busy {100 * t['efficiency']:.1f} % of the worker time, "
             f"{t['overhead_ms_per_task']:.1f} ms per task elsewhere (scheduling, transfer, idle); the tasks got "
             f"{100 * (t['cpu_share'] or 0):.0f} % of a core")
+
+
+#: glibc's trim threshold for worker processes. Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536
+#: before it spawns a worker (to hand freed memory back to the OS at once), which makes the
+#: library's allocation-heavy fits about 1.5x slower in the worker than in a plain process; an
+#: MALLOC_TRIM_THRESHOLD_ already in the environment of the process that starts the nanny wins.
+WORKER_MALLOC_TRIM_THRESHOLD = "134217728"
+
+
+def local_cluster(n_workers: int = 2, **kwargs: Any):
+    """A ``distributed.LocalCluster`` of ``n_workers`` single-threaded worker processes on
+    127.0.0.1 (dashboard on a free local port), with MALLOC_TRIM_THRESHOLD_ set to
+    WORKER_MALLOC_TRIM_THRESHOLD unless the environment has one. Use as
+    ``with local_cluster(2) as cluster, Client(cluster) as client: ...``."""
+    from distributed import LocalCluster  # noqa: WPS433 - optional dependency
+
+    os.environ.setdefault("MALLOC_TRIM_THRESHOLD_", WORKER_MALLOC_TRIM_THRESHOLD)
+    options = dict(n_workers=n_workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                   dashboard_address="127.0.0.1:0")
+    options.update(kwargs)
+    return LocalCluster(**options)
 
 
 def _connect(client: Any):
@@ -1070,10 +1091,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
 
             client = Client(args.scheduler)
         elif args.local:
-            from distributed import Client, LocalCluster
+            from distributed import Client
 
-            cluster = LocalCluster(n_workers=args.local, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                   dashboard_address="127.0.0.1:0")
+            cluster = local_cluster(args.local)
             client = Client(cluster)
         timing: Dict[str, Any] = {}
         result, ok = _run_job_file(spec, base, client, args.threads, not args.quiet, timing)

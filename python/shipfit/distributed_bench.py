@@ -26,10 +26,9 @@ def _noop(i: int) -> int:
 
 
 def _cluster(workers: int):
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR)
+    cluster = sd.local_cluster(workers, silence_logs=logging.ERROR)
     client = Client(cluster)
     client.wait_for_workers(workers, timeout=120)
     return cluster, client
