@@ -4,7 +4,9 @@ Every function takes ``client=``: a ``dask.distributed.Client`` (or a scheduler 
 ``"tcp://HOST:PORT"``), or ``None`` to run the same tasks in this process (serially, or on
 ``local_threads`` threads: the library releases the GIL). The result does not depend on where the
 tasks ran: ``client=None`` *is* the serial reference, and a cluster returns the same dicts and
-DataFrames to the last digit (the tests check it on a ``LocalCluster`` of 2 worker processes)::
+DataFrames to the last digit (the tests check it on a ``LocalCluster`` of 2 worker processes;
+the exception is the library's own: a fit's covariance-derived numbers, std_error and
+correlation, differ by about 1e-14 relative between any two runs, serial ones included)::
 
     from dask.distributed import Client
     import shipfit.distributed as sd
@@ -217,21 +219,25 @@ def _format_timing(t: Mapping[str, Any]) -> str:
             f"{100 * (t['cpu_share'] or 0):.0f} % of a core")
 
 
-#: glibc's trim threshold for worker processes. Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536
-#: before it spawns a worker (to hand freed memory back to the OS at once), which makes the
-#: library's allocation-heavy fits about 1.5x slower in the worker than in a plain process; an
-#: MALLOC_TRIM_THRESHOLD_ already in the environment of the process that starts the nanny wins.
-WORKER_MALLOC_TRIM_THRESHOLD = "134217728"
+#: glibc malloc settings for worker processes. Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536
+#: before it spawns a worker (to hand freed memory back to the OS at once); an explicit threshold
+#: also switches off glibc's dynamic mmap threshold, so every allocation above 128 KiB is a fresh
+#: mmap. The library's fits, which allocate and free large Jacobians, then take about 1.3-1.5x
+#: the CPU time they take in a plain process. These values (trim above 128 MiB of free heap, mmap
+#: from 32 MiB, glibc's own ceiling) give them back; the variables already in the environment of
+#: the process that starts the nanny win over Dask's default (docs/distributed.md).
+WORKER_MALLOC_ENV = {"MALLOC_TRIM_THRESHOLD_": "134217728", "MALLOC_MMAP_THRESHOLD_": "33554432"}
 
 
 def local_cluster(n_workers: int = 2, **kwargs: Any):
     """A ``distributed.LocalCluster`` of ``n_workers`` single-threaded worker processes on
-    127.0.0.1 (dashboard on a free local port), with MALLOC_TRIM_THRESHOLD_ set to
-    WORKER_MALLOC_TRIM_THRESHOLD unless the environment has one. Use as
+    127.0.0.1 (dashboard on a free local port), the workers started with WORKER_MALLOC_ENV unless
+    the environment sets those variables. Use as
     ``with local_cluster(2) as cluster, Client(cluster) as client: ...``."""
     from distributed import LocalCluster  # noqa: WPS433 - optional dependency
 
-    os.environ.setdefault("MALLOC_TRIM_THRESHOLD_", WORKER_MALLOC_TRIM_THRESHOLD)
+    for key, value in WORKER_MALLOC_ENV.items():
+        os.environ.setdefault(key, value)
     options = dict(n_workers=n_workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                    dashboard_address="127.0.0.1:0")
     options.update(kwargs)
@@ -1032,7 +1038,8 @@ def _run_job_file(spec: Mapping[str, Any], base: str, client: Any, local_threads
                 if key in job:
                     job[key] = _resolve_paths(job[key], base)
             jobs.append(job)
-        result = fit_many(jobs, client=client, local_threads=local_threads, progress=progress, timing=timing)
+        result = fit_many(jobs, client=client, local_threads=local_threads, progress=progress, timing=timing,
+                          jobs_per_task=int(spec.get("jobs_per_task", 1)))
         return result, all(r["ok"] for r in result)
     if kind == "sweep":
         frame = sweep(_resolve_paths(spec["ship"], base), spec["changes"], spec.get("manoeuvres", "turn:35"),

@@ -34,8 +34,9 @@ def _worker_env():
 
 @pytest.fixture(scope="module")
 def client():
-    cluster = distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, host="127.0.0.1",
-                                       dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR, env=_worker_env())
+    # A distributed.LocalCluster of 2 single-threaded worker processes on 127.0.0.1.
+    cluster = sd.local_cluster(2, silence_logs=logging.ERROR, env=_worker_env())
+    assert isinstance(cluster, distributed.LocalCluster)
     c = distributed.Client(cluster)
     c.wait_for_workers(2, timeout=60)
     yield c
