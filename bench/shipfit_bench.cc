@@ -13,13 +13,25 @@
 //                     rtol 1e-6, no file output; compared with the same equations and inputs under scipy
 //                     solve_ivp RK45 rtol 1e-6 (bench/esso_osaka_scipy.py time).
 //   BM_FitSeaTrials:  the README's sea-trial fit, five runs of trials/kvlcc2-sea (10 Hz, wind).
+//   BM_FitHarbourRecords: nine synthetic 11-minute harbour records of the Esso Osaka 3 m model made like the
+//                     real free-running ones (10 Hz, 59 400 samples; random rudder orders and revolution changes
+//                     with astern phases; AR(1) noise of correlation 0.95), made by the harbour family with 20
+//                     coefficients 8-15 % off the tank tests, and fitted from the tank-test set: multiple shooting
+//                     over 5 s segments (continuity sigma 0.02 of the noise, the default of multiple shooting
+//                     alone), covariance (classic and cluster-robust) included; counters: iterations,
+//                     converged, the largest relative error of the 20 and the peak resident memory (MB).
 //   BM_Uncertainty10kTurns: Monte Carlo of 10 000 Mariner turning circles (turn:35 until complete,
 //                     Dormand-Prince rtol 1e-6, sigma 5 % on every coefficient, 2 threads), with
 //                     the characteristics of every sample; target <= 3 s.
+#include <sys/resource.h>
+
+#include <cstdio>
 #include <cstdlib>
+#include <random>
 
 #include <benchmark/benchmark.h>
 
+#include "shipfit/core/angles.h"
 #include "shipfit/models/abkowitz_model.h"
 #include "shipfit/coefficients/database.h"
 #include "shipfit/manoeuvres/simulate.h"
@@ -213,6 +225,170 @@ void BM_FitSeaTrials(benchmark::State& state) {
   state.counters["converged"] = converged ? 1 : 0;
 }
 BENCHMARK(BM_FitSeaTrials)->Unit(benchmark::kMillisecond);
+#endif
+
+#ifdef SHIPFIT_HAVE_identification
+// The records of BM_FitHarbourRecords and the coefficients behind them.
+struct HarbourCampaign {
+  std::shared_ptr<const Model> start;        // the tank-test set
+  std::vector<double> truth;                 // the parameters that made the records
+  std::vector<std::string> free;
+  std::vector<Trial> trials;
+};
+
+const std::vector<std::pair<const char*, double>>& HarbourTruthFactors() {
+  static const std::vector<std::pair<const char*, double>> factors = {
+      {"X0F", 1.10}, {"X0A", 0.90}, {"Xvr", 1.12}, {"Yv", 0.88}, {"Yr", 1.10}, {"Nv", 1.12}, {"Nr", 0.90},
+      {"CD", 1.08}, {"CrY", 0.90}, {"CrN", 1.10}, {"tP", 0.90}, {"wP0", 1.12}, {"tR", 1.15}, {"aH", 0.88},
+      {"xH", 0.90}, {"lR", 1.10}, {"epsilon", 0.92}, {"kx", 1.10}, {"gammaN", 0.90}, {"gammaP", 1.10}};
+  return factors;
+}
+
+// One record: rudder orders held 8-40 s (uniform in +-35 deg, moved at the 20 deg/s servo rate), the
+// revolutions changed every 60-120 s among ahead settings, with an astern phase in every other record,
+// sampled at 10 Hz for 660 s; AR(1) noise (correlation 0.95) on x, y, psi, u, v, r.
+Trajectory HarbourRecord(const Model& truth, int k) {
+  std::mt19937_64 rng(1000 + static_cast<std::uint64_t>(k));
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double duration = 660.0, rate = 20.0;
+  ManoeuvreSpec spec;
+  spec.type = ManoeuvreType::kRudderTable;
+  spec.text = "rudder:(harbour record " + std::to_string(k) + ")";
+  double t = 0.0, delta = 0.0;
+  spec.table_t = {0.0};
+  spec.table_delta_deg = {0.0};
+  while (t < duration) {
+    t += 8.0 + 32.0 * uniform(rng);
+    const double order = std::round(70.0 * uniform(rng) - 35.0);
+    spec.table_t.push_back(t);
+    spec.table_delta_deg.push_back(delta);
+    t += std::abs(order - delta) / rate;
+    spec.table_t.push_back(t);
+    spec.table_delta_deg.push_back(order);
+    delta = order;
+  }
+  InputChannel n;
+  n.given = true;
+  n.source = "n_rps of harbour record " + std::to_string(k);
+  const double settings[] = {8.0, 6.0, 10.0, 7.0, 9.0, 5.0};
+  double tn = 0.0, value = settings[k % 6];
+  n.t = {0.0};
+  n.values = {value};
+  for (int change = 0; tn < duration; ++change) {
+    tn += 60.0 + 60.0 * uniform(rng);
+    const double next = (k % 2 == 1 && change == 2) ? -5.0 : settings[(k + change + 1) % 6];
+    n.t.push_back(tn);
+    n.values.push_back(value);
+    tn += std::abs(next - value) / 2.0;  // 2 rps/s
+    n.t.push_back(tn);
+    n.values.push_back(next);
+    value = next;
+  }
+  SimulationConfig config;
+  config.integrator.type = IntegratorType::kDormandPrince;
+  config.integrator.tolerance = 1e-8;
+  config.duration = duration;
+  config.sample = 0.1;
+  config.extra_channels = true;  // the n_rps column the fit reads
+  config.rudder_as_recorded = true;
+  config.inputs.n = n;
+  ModelState<double> x0 = ModelState<double>::Zero();
+  x0[kU] = 0.3163326254 * settings[k % 6] / 8.0;
+  config.initial_state = x0;
+  Trajectory run;
+  const SimulationStatus status = Simulate(truth, spec, config, &run);
+  if (!status.ok()) throw std::runtime_error("harbour record " + std::to_string(k) + ": " + status.message);
+  const double sigma[] = {0.05, 0.05, DegToRad(0.3), 0.005, 0.005, DegToRad(0.1)};
+  std::vector<double>* channels[] = {&run[Channel::kX], &run[Channel::kY], &run[Channel::kPsi],
+                                     &run[Channel::kU],  &run[Channel::kV], &run[Channel::kR]};
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double phi = 0.95;
+  for (int c = 0; c < 6; ++c) {
+    double e = sigma[c] * normal(rng);
+    for (double& value : *channels[c]) {
+      value += e;
+      e = phi * e + std::sqrt(1.0 - phi * phi) * sigma[c] * normal(rng);
+    }
+  }
+  return run;
+}
+
+HarbourCampaign MakeHarbourCampaign() {
+  Database db = ReadDatabase(std::string(SHIPFIT_SOURCE_DIR) + "/coefficients/esso-osaka.xml");
+  Ship& ship = db.FindShip("esso-osaka-3m");
+  HarbourCampaign c;
+  c.start = BuildModel(ship, ship.FindSet(""), ModelOptions());
+  CoefficientSet truth_set = ship.FindSet("");
+  for (const auto& [name, factor] : HarbourTruthFactors()) {
+    Coefficient* coefficient = truth_set.Find(name);
+    coefficient->quantity = Quantity::FromValue(coefficient->value() * factor);
+    c.free.push_back(name);
+  }
+  const std::shared_ptr<const Model> truth = BuildModel(ship, truth_set, ModelOptions());
+  c.truth = truth->parameters();
+  for (int k = 0; k < 9; ++k) {
+    c.trials.push_back(PrepareTrial("harbour-" + std::to_string(k + 1) + ".csv", HarbourRecord(*truth, k)));
+  }
+  return c;
+}
+
+void BM_FitHarbourRecords(benchmark::State& state) {
+  const HarbourCampaign c = MakeHarbourCampaign();
+  FitConfig fit;
+  fit.free = c.free;
+  IdentificationOptions options;
+  options.verbose = std::getenv("SHIPFIT_BENCH_VERBOSE") != nullptr;
+  options.shooting = ShootingType::kMultiple;
+  options.segment_length = 5.0;
+  options.initial_state = InitialStateMode::kPrior;
+  options.threads = 2;
+  std::string why;
+  options.sigmas.Parse("x=0.05,y=0.05,psi=0.3,u=0.005,v=0.005,r=0.1", &why);
+  if (std::getenv("SHIPFIT_BENCH_EXPLAIN") != nullptr) {
+    std::vector<std::string> candidates;
+    for (const std::string& n : c.start->names()) {
+      if (n.rfind("wind_", 0) != 0) candidates.push_back(n);
+    }
+    SubsetSelectionOptions so;
+    so.collinearity_threshold = std::atof(std::getenv("SHIPFIT_BENCH_EXPLAIN"));
+    SubsetSelection sel;
+    SelectIdentifiableSubset(*c.start, c.trials, candidates, c.start->parameters(), options, so, &sel);
+    std::fprintf(stderr, "%s\n", sel.Explain().c_str());
+    return;
+  }
+  std::size_t samples = 0;
+  for (const Trial& t : c.trials) samples += t.data.size();
+  int iterations = 0;
+  bool converged = false;
+  double worst = 0.0;
+  for (auto _ : state) {
+    std::vector<double> p = std::getenv("SHIPFIT_BENCH_FROM_TRUTH") != nullptr ? c.truth : c.start->parameters();
+    if (const char* seg = std::getenv("SHIPFIT_BENCH_SEGMENT")) options.segment_length = std::atof(seg);
+    if (const char* cf = std::getenv("SHIPFIT_BENCH_CONTINUITY")) options.continuity_factor = std::atof(cf);
+    if (const char* ft = std::getenv("SHIPFIT_BENCH_FTOL")) options.solver.function_tolerance = std::atof(ft);
+    IdentificationSummary summary;
+    converged = Identify(*c.start, c.trials, fit, options, &p, &summary);
+    iterations = summary.iterations;
+    worst = 0.0;
+    for (const CoefficientEstimate& e : summary.coefficients) {
+      const std::size_t i = static_cast<std::size_t>(e.index);
+      worst = std::max(worst, std::abs(p[i] - c.truth[i]) / std::abs(c.truth[i]));
+      if (options.verbose) {
+        std::fprintf(stderr, "%-8s truth %12.6g start %12.6g fitted %12.6g  std_error %10.3g (classic %10.3g)  "
+                     "error/se %6.2f\n", e.name.c_str(), c.truth[i], c.start->parameters()[i], p[i], e.std_error,
+                     e.std_error_classic, (p[i] - c.truth[i]) / e.std_error);
+      }
+    }
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["samples"] = static_cast<double>(samples);
+  state.counters["iterations"] = iterations;
+  state.counters["converged"] = converged ? 1 : 0;
+  state.counters["worst_rel_error"] = worst;
+  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+BENCHMARK(BM_FitHarbourRecords)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 #endif
 
 #ifdef SHIPFIT_HAVE_analysis

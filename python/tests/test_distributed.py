@@ -44,26 +44,16 @@ def client():
     cluster.close()
 
 
-# The numbers of a fit that come from the library's Ceres covariance. They are not reproducible to
-# the last bit even between two serial fits in one process (about 1e-14 relative; the dense SVD's
-# column order follows the parameter blocks' heap addresses), so FIT.json's 12 digits differ in
-# the last digit for a few numbers in a thousand; they are compared to 1e-9 relative, all else
-# exactly.
-_COVARIANCE_KEYS = {"std_error", "std_error_classic", "relative_std_error", "correlation", "posterior_prior_ratio"}
-
-
-def _same(a, b, where="", loose=False):
+def _same(a, b, where=""):
     if isinstance(b, dict):
         assert isinstance(a, dict) and list(a) == list(b), f"{where}: keys {list(a)} vs {list(b)}"
         for k in b:
             if k != "time_s":  # FIT.json's time_s: the fit's own wall time
-                _same(a[k], b[k], f"{where}.{k}", loose or k in _COVARIANCE_KEYS)
+                _same(a[k], b[k], f"{where}.{k}")
     elif isinstance(b, (list, tuple)):
         assert isinstance(a, (list, tuple)) and len(a) == len(b), where
         for i, (x, y) in enumerate(zip(a, b)):
-            _same(x, y, f"{where}[{i}]", loose)
-    elif loose and isinstance(b, float) and isinstance(a, float):
-        assert a == pytest.approx(b, rel=1e-9), f"{where}: {a!r} vs {b!r}"
+            _same(x, y, f"{where}[{i}]")
     else:
         assert type(a) is type(b) and a == b, f"{where}: {a!r} vs {b!r}"
 

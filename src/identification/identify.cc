@@ -148,7 +148,7 @@ void PrepareTrials(const std::vector<Trial>& trials, FitData* data, Identificati
   }
   for (int s = 0; s < kFitStates; ++s) {
     data->sigma_state[s] = options.sigmas.Si(kStateChannel[s]);
-    data->sigma_continuity[s] = options.continuity_factor * data->sigma_state[s];
+    data->sigma_continuity[s] = options.ContinuityFactor() * data->sigma_state[s];
   }
 }
 

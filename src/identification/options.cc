@@ -67,6 +67,11 @@ bool InitialStateSigmas::Parse(const std::string& text, std::string* why) {
                              "state", why);
 }
 
+double IdentificationOptions::ContinuityFactor() const {
+  if (continuity_factor > 0) return continuity_factor;
+  return shooting == ShootingType::kMultiple ? kContinuityMultiple : kContinuityBeforePolish;
+}
+
 bool IdentificationOptions::IsValid(std::string* why) const {
   if (!(initial_window > 0) || !std::isfinite(initial_window) || initial_window > 600) {
     *why = "the initial-state window must be in (0, 600] s";
@@ -104,6 +109,10 @@ bool IdentificationOptions::IsValid(std::string* why) const {
   }
   if (threads > 256 || max_iterations > 100000) {
     *why = "threads must be at most 256 and max_iterations at most 100000";
+    return false;
+  }
+  if (!(continuity_factor >= 0) || !std::isfinite(continuity_factor)) {
+    *why = "the continuity factor must be a non-negative number (0 = the shooting's default)";
     return false;
   }
   if (shooting != ShootingType::kSingle && segment_length < 1e-3) {

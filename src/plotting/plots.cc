@@ -794,6 +794,45 @@ Figure TornadoPlot(const Json& sensitivity, const TornadoPlotOptions& o) {
 
 // ---- Monte Carlo --------------------------------------------------------------------------------
 
+Figure CrossValidationPlot(const CrossValidationPanel& p, const CrossValidationPlotOptions& o) {
+  const double n = static_cast<double>(p.folds.size());
+  const int height = (o.title.empty() ? 10 : 36) + (o.subtitle.empty() ? 0 : 18) + 120 + 30 * static_cast<int>(n);
+  Figure fig(o.width, height, o.title);
+  fig.subtitle = o.subtitle;
+  fig.AddLegendEntry("start model", FillStyle{palette::kBlue, 0.85});
+  fig.AddLegendEntry("fitted model", FillStyle{palette::kBluishGreen, 0.85});
+  fig.caption = "Bars: endpoint mean-square error of the held-out windows of each fold, predicted from each "
+                "window's measured first state by the start model and by the model fitted without that fold; "
+                "dashed lines: the same pooled over every fold.";
+  Axes& ax = fig.AddAxes(0, 0);
+  ax.title = "held-out windows of " + FormatNumber(p.horizon_s, 4) + " s";
+  ax.x_label = "endpoint MSE [m\xC2\xB2]";
+  ax.css_class = "crossval";
+  ax.x_include_zero = true;
+  ax.x_padding = 0.08;
+  ax.y_limits = std::make_pair(-0.7, std::max(0.7, n - 0.3));
+  ax.legend = LegendPosition::kNone;
+  for (std::size_t i = 0; i < p.folds.size(); ++i) {
+    const double y = n - 1 - static_cast<double>(i);
+    ax.y_categories.emplace_back(y, p.folds[i]);
+    const double start = i < p.start.size() ? p.start[i] : kNaN;
+    const double fitted = i < p.fitted.size() ? p.fitted[i] : kNaN;
+    if (std::isfinite(start)) {
+      ax.AddRect(0, y + 0.02, start, y + 0.36, FillStyle{palette::kBlue, 0.85}, "", "crossval-bar",
+                 {{"data-fold", p.folds[i]}, {"data-model", "start"}, {"data-value", DataValue(start)}});
+    }
+    if (std::isfinite(fitted)) {
+      ax.AddRect(0, y - 0.36, fitted, y - 0.02, FillStyle{palette::kBluishGreen, 0.85}, "", "crossval-bar",
+                 {{"data-fold", p.folds[i]}, {"data-model", "fitted"}, {"data-value", DataValue(fitted)}});
+    }
+  }
+  if (std::isfinite(p.pooled_start)) ax.AddVLine(p.pooled_start, LineStyle{palette::kBlue, 1.4, "6 3"}, "", "pooled-start");
+  if (std::isfinite(p.pooled_fitted)) {
+    ax.AddVLine(p.pooled_fitted, LineStyle{palette::kBluishGreen, 1.4, "6 3"}, "", "pooled-fitted");
+  }
+  return fig;
+}
+
 Figure HistogramPlot(const std::vector<HistogramPanel>& panels, const HistogramPlotOptions& o) {
   const int columns = std::max(1, std::min(o.columns, static_cast<int>(panels.size())));
   const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;

@@ -995,4 +995,17 @@ void Predict(const Model& model, const std::vector<PredictionTrial>& trials, con
   *summary = std::move(out);
 }
 
+std::vector<double> ParseHorizons(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  if (Trim(text).empty()) return out;
+  for (const std::string& item : Split(text, ',')) {
+    double h = 0.0;
+    if (!ParseDecimal(Trim(item), &h) || !(h > 0) || h > 1e5) {
+      throw InputError(option + " '" + text + "': expected horizons in seconds, e.g. 10,30,60,90 (each in (0, 1e5])");
+    }
+    out.push_back(h);
+  }
+  return out;
+}
+
 }  // namespace shipfit

@@ -351,6 +351,64 @@ StudyFit ReadFit(const Reader& r, const tinyxml2::XMLElement* e, const Study& s)
   return f;
 }
 
+// <crossval>: the fit's settings as `shipfit crossval` takes them, or file= a CV.json to reuse.
+StudyCrossval ReadCrossval(const Reader& r, const tinyxml2::XMLElement* e, const Study& s) {
+  r.CheckAttributes(e, {"free", "trials", "folds", "horizon", "shooting", "sigma", "prior_sigma", "collinearity",
+                        "default_bounds", "initial_state", "max_iterations", "file"});
+  StudyCrossval a;
+  a.line = e->GetLineNum();
+  a.file = r.Get(e, "file");
+  if (!a.file.empty()) {
+    for (const char* attr : {"free", "trials", "folds", "horizon", "shooting", "sigma", "prior_sigma", "collinearity",
+                             "default_bounds", "initial_state", "max_iterations"}) {
+      if (e->Attribute(attr) != nullptr) r.Fail(e, std::string(attr) + "= goes with a computed crossval, not with file=");
+    }
+    a.file = r.Resolve(e, a.file, "cross-validation summary");
+    a.reused = r.ReadJson(e, a.file);
+    r.Note(a.file);
+    if (a.reused["folds"].type() != Json::Type::kArray || a.reused["verdict"].type() != Json::Type::kString) {
+      r.Fail(e, a.file + ": no \"folds\" array and \"verdict\" (expected CV.json of shipfit crossval)");
+    }
+    return a;
+  }
+  a.setup.free = r.Get(e, "free", true);
+  if (a.setup.free.rfind("auto", 0) != 0) r.CheckCoefficients(e, r.GetList(e, "free"), "free");
+  a.trials = FitTrials(r, e, s);
+  if (a.trials.size() < 2) r.Fail(e, "cross-validation needs at least two trials");
+  a.folds = r.Get(e, "folds");
+  if (a.folds.empty()) a.folds = "loto";
+  try {
+    if (e->Attribute("horizon") != nullptr) a.horizons = ParseHorizons(r.Get(e, "horizon"), "horizon");
+  } catch (const InputError& err) {
+    r.Fail(e, err.what());
+  }
+  if (a.horizons.empty()) r.Fail(e, "horizon=\"\": give the held-out windows in s, e.g. 10,30,60");
+  a.setup.shooting = r.Get(e, "shooting");
+  if (a.setup.shooting.empty()) a.setup.shooting = "auto";
+  a.setup.sigma = r.Get(e, "sigma");
+  a.setup.prior_sigma = r.GetDouble(e, "prior_sigma", 0.0);
+  if (a.setup.prior_sigma < 0) r.Fail(e, "prior_sigma must be positive");
+  a.setup.collinearity = r.GetDouble(e, "collinearity", a.setup.collinearity);
+  const std::string bounds = r.Get(e, "default_bounds");
+  if (!bounds.empty() && bounds != "true" && bounds != "false") {
+    r.Fail(e, "default_bounds=\"" + bounds + "\": expected true or false");
+  }
+  a.setup.default_bounds = bounds != "false";
+  const std::string initial = r.Get(e, "initial_state");
+  if (!initial.empty() && !EnumFromString(kInitialStateModeTable, initial, &a.initial_state)) {
+    r.Fail(e, "initial_state=\"" + initial + "\": expected " + JoinNames(EnumNames(kInitialStateModeTable)));
+  }
+  a.max_iterations = static_cast<int>(r.GetInt(e, "max_iterations", 100, 1, 100000));
+  // The settings that need no trial run are checked here, with the fit's own messages.
+  try {
+    IdentificationOptions identification;
+    ApplyFitSetup(a.setup, &identification);
+  } catch (const InputError& err) {
+    r.Fail(e, err.what());
+  }
+  return a;
+}
+
 StudyReference ReadReference(const Reader& r, const tinyxml2::XMLElement* e) {
   r.CheckAttributes(e, {"ship", "set", "label"});
   StudyReference ref_ship;
@@ -376,7 +434,8 @@ StudyReference ReadReference(const Reader& r, const tinyxml2::XMLElement* e) {
 // may follow it).
 void ReadElements(const Reader& r, const tinyxml2::XMLElement* root, Study* s,
                   std::vector<const tinyxml2::XMLElement*>* fits,
-                  std::vector<const tinyxml2::XMLElement*>* references) {
+                  std::vector<const tinyxml2::XMLElement*>* references,
+                  std::vector<const tinyxml2::XMLElement*>* crossvals) {
   for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string name = e->Name();
     if (name == "description") {
@@ -390,12 +449,15 @@ void ReadElements(const Reader& r, const tinyxml2::XMLElement* root, Study* s,
       fits->push_back(e);
     } else if (name == "reference") {
       references->push_back(e);
+    } else if (name == "crossval") {
+      crossvals->push_back(e);
     } else if (name == "sensitivity") {
       s->sensitivities.push_back(ReadSensitivity(r, e));
     } else if (name == "uncertainty") {
       s->uncertainties.push_back(ReadUncertainty(r, e));
     } else {
-      r.Fail(e, "unknown element (expected description, manoeuvre, trial, fit, sensitivity, uncertainty or reference)");
+      r.Fail(e, "unknown element (expected description, manoeuvre, trial, fit, crossval, sensitivity, uncertainty or "
+                 "reference)");
     }
   }
 }
@@ -423,8 +485,8 @@ Study ReadStudy(const std::string& path) {
     throw InputError(s.Where(root != nullptr ? root->GetLineNum() : 0, "the root element must be <study>"));
   }
   ReadShip(r, root, &s);
-  std::vector<const tinyxml2::XMLElement*> fits, references;
-  ReadElements(r, root, &s, &fits, &references);
+  std::vector<const tinyxml2::XMLElement*> fits, references, crossvals;
+  ReadElements(r, root, &s, &fits, &references, &crossvals);
   if (fits.size() > 1) r.Fail(fits[1], "only one <fit> per study");
   if (!fits.empty()) s.fit = ReadFit(r, fits[0], s);
   for (const StudySensitivity& a : s.sensitivities) {
@@ -436,7 +498,9 @@ Study ReadStudy(const std::string& path) {
   }
   if (references.size() > 1) r.Fail(references[1], "only one <reference> per study");
   if (!references.empty()) s.reference = ReadReference(r, references[0]);
-  if (s.manoeuvres.empty() && s.trials.empty() && s.sensitivities.empty() && s.uncertainties.empty()) {
+  if (crossvals.size() > 1) r.Fail(crossvals[1], "only one <crossval> per study");
+  if (!crossvals.empty()) s.crossval = ReadCrossval(r, crossvals[0], s);
+  if (s.manoeuvres.empty() && s.trials.empty() && s.sensitivities.empty() && s.uncertainties.empty() && !s.crossval) {
     r.Fail(root, "the study names no manoeuvre, trial, sensitivity or uncertainty analysis");
   }
   return s;

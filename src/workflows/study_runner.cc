@@ -2,6 +2,7 @@
 #include "shipfit/workflows/study.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <utility>
 
@@ -15,6 +16,7 @@
 #include "shipfit/manoeuvres/simulate.h"
 #include "shipfit/prediction/predict.h"
 #include "shipfit/workflows/analysis.h"
+#include "shipfit/workflows/crossval.h"
 #include "shipfit/workflows/fit.h"
 #include "shipfit/workflows/trial_analysis.h"
 #include "shipfit/workflows/validation.h"
@@ -328,6 +330,54 @@ void RunUncertainty(const Run& run, const StudyUncertainty& a) {
 
 // The uncertainty analysis that gives U_SN for a trial's manoeuvre: the first of the same spec with
 // metrics; -1 when none.
+// The <crossval>: `shipfit crossval` with the study's settings over its trials (or the reused CV.json).
+void RunCrossval(const Run& run, const StudyCrossval& a) {
+  StudyResult* c = run.c;
+  StudyCrossvalResult r;
+  r.a = &a;
+  if (!a.file.empty()) {
+    r.data = a.reused;
+    c->crossval = std::move(r);
+    return;
+  }
+  const Study& s = run.study;
+  CrossValidationOptions options;
+  options.fit.setup = a.setup;
+  options.fit.setup.where = " of ship '" + s.ship_id + "' (" + s.ship_path + ")";
+  // Records with their revolutions (n_rps) are fitted and predicted with them, as `shipfit crossval` does;
+  // a propelled model's trials without them run at the self-propulsion revolutions.
+  bool recorded_n = true;
+  for (std::size_t k : a.trials) recorded_n = recorded_n && s.trials[k].data.FindExtra("n_rps") != nullptr;
+  if (!recorded_n) DefaultInputs(*c->db_model, &options.fit.identification.inputs);
+  options.fit.identification.initial_state = a.initial_state;
+  options.fit.identification.max_iterations = a.max_iterations;
+  options.fit.identification.verbose = false;
+  options.fit.command = "shipfit report " + s.path;
+  options.folds = a.folds;
+  options.threads = run.options.threads;
+  options.prediction.horizons = a.horizons;
+  options.prediction.inputs = options.fit.identification.inputs;
+  std::vector<PredictionTrial> trials;
+  for (std::size_t k : a.trials) {
+    Trajectory data = s.trials[k].data;
+    if (data.Comment("manoeuvre").empty()) data.comments.push_back("manoeuvre: " + s.trials[k].spec.text);
+    trials.push_back({s.trials[k].path, std::move(data)});
+  }
+  const auto start = std::chrono::steady_clock::now();
+  CrossValidationResult cv;
+  try {
+    std::string why;
+    if (!options.IsValid(&why)) throw InputError(why);
+    RunCrossValidation(s.db, s.ship_id, s.set_name, trials, options, &cv);
+  } catch (const InputError& e) {
+    throw InputError(s.Where(a.line, std::string("<crossval>: ") + e.what()));
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.data = cv.ToJson();
+  r.computed = true;
+  c->crossval = std::move(r);
+}
+
 int UncertaintyFor(const StudyResult& result, const ManoeuvreSpec& spec) {
   for (std::size_t k = 0; k < result.uncertainties.size(); ++k) {
     const StudyUncertaintyResult& u = result.uncertainties[k];
@@ -387,6 +437,11 @@ void RunStudy(const Study& study, const StudyOptions& options, StudyResult* resu
     run.Progress("uncertainty of " + a.spec.text + (a.file.empty() ? "" : " (reused)"));
   }
   RunValidations(run);
+  if (study.crossval) {
+    RunCrossval(run, *study.crossval);
+    run.Progress("cross-validation" + std::string(study.crossval->file.empty() ? "" : " (reused)") + ": " +
+                 result->crossval->data["verdict"].AsString());
+  }
 }
 
 }  // namespace shipfit

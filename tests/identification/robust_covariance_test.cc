@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -94,6 +95,98 @@ TEST(RobustCovariance, CoversTheTruthUnderAr1NoiseWhereTheClassicDoesNot) {
   EXPECT_GE(robust, 0.90);
   EXPECT_LE(robust, 0.98);
   EXPECT_LT(classic, 0.75);
+}
+
+// A multiple-shooting fit of two AR(1)-noisy records with 5 s segments (about 130 parameters).
+struct ShootingFit {
+  std::shared_ptr<const Model> model;
+  std::vector<Trial> trials;
+  FitConfig fit;
+  IdentificationOptions options;
+};
+
+ShootingFit MakeShootingFit() {
+  const Database db = ReadDatabase(testing::SourcePath("coefficients/mariner.xml"));
+  const Ship& ship = db.ships.front();
+  ShootingFit f;
+  f.model = BuildModel(ship, ship.FindSet("chislett1965-linear"), ModelOptions());
+  std::mt19937 rng(7);
+  std::normal_distribution<double> z(0.0, 1.0);
+  for (const char* spec : {"zigzag:20/20", "turn:-35"}) {
+    SimulationConfig config;
+    config.duration = 60.0;
+    config.sample = 0.5;
+    config.integrator.tolerance = 1e-9;
+    Trajectory run;
+    EXPECT_TRUE(Simulate(*f.model, ManoeuvreSpec::Parse(spec), config, &run).ok());
+    double e[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < run.size(); ++i) {
+      const Channel channels[3] = {Channel::kX, Channel::kY, Channel::kPsi};
+      const double sigma[3] = {1.0, 1.0, 0.1 * M_PI / 180.0};
+      for (int c = 0; c < 3; ++c) {
+        e[c] = 0.95 * e[c] + std::sqrt(1 - 0.95 * 0.95) * sigma[c] * z(rng);
+        run[channels[c]][i] += e[c];
+      }
+    }
+    f.trials.push_back(PrepareTrial(std::string(spec) + ".csv", run));
+  }
+  f.fit.free = {"Nr", "Nd", "Yv"};
+  f.options.shooting = ShootingType::kMultiple;
+  f.options.segment_length = 5.0;
+  f.options.verbose = false;
+  f.options.sigmas.x = f.options.sigmas.y = 1.0;
+  f.options.sigmas.psi_deg = 0.1;
+  return f;
+}
+
+IdentificationSummary RunShootingFit(const ShootingFit& f) {
+  std::vector<double> p = f.model->parameters();
+  for (const std::string& n : f.fit.free) p[static_cast<std::size_t>(f.model->IndexOf(n))] *= 1.05;
+  IdentificationSummary summary;
+  Identify(*f.model, f.trials, f.fit, f.options, &p, &summary);
+  return summary;
+}
+
+// The covariance does not depend on where the parameter blocks sit in memory (Ceres's Covariance orders them
+// by address): the same fit after different allocations and on other threads gives the same bits.
+TEST(RobustCovariance, StandardErrorsDoNotDependOnTheHeap) {
+  const ShootingFit f = MakeShootingFit();
+  const IdentificationSummary reference = RunShootingFit(f);
+  ASSERT_TRUE(reference.covariance_ok) << reference.message;
+  std::vector<std::vector<char>> ballast;
+  std::vector<IdentificationSummary> others(3);
+  for (int k = 0; k < 40; ++k) ballast.emplace_back(static_cast<std::size_t>(1000 + 3 * k));
+  others[0] = RunShootingFit(f);
+  std::thread a([&] { others[1] = RunShootingFit(f); });
+  std::thread b([&] { others[2] = RunShootingFit(f); });
+  a.join();
+  b.join();
+  for (const IdentificationSummary& s : others) {
+    ASSERT_EQ(s.coefficients.size(), reference.coefficients.size());
+    for (std::size_t i = 0; i < s.coefficients.size(); ++i) {
+      EXPECT_EQ(s.coefficients[i].std_error, reference.coefficients[i].std_error) << s.coefficients[i].name;
+      EXPECT_EQ(s.coefficients[i].std_error_classic, reference.coefficients[i].std_error_classic);
+    }
+  }
+}
+
+// The Schur complement (node states eliminated by a sparse factorisation, used for long records) gives the
+// covariance of the dense SVD, classic and CR1 alike.
+TEST(RobustCovariance, SchurComplementEqualsTheDenseCovariance) {
+  ShootingFit f = MakeShootingFit();
+  f.options.solver.jackknife_covariance_parameters = 0;  // CR1 in both
+  const IdentificationSummary dense = RunShootingFit(f);
+  f.options.solver.dense_covariance_parameters = 0;
+  const IdentificationSummary schur = RunShootingFit(f);
+  ASSERT_TRUE(dense.covariance_ok && schur.covariance_ok);
+  for (std::size_t i = 0; i < dense.coefficients.size(); ++i) {
+    const CoefficientEstimate& a = dense.coefficients[i];
+    const CoefficientEstimate& b = schur.coefficients[i];
+    EXPECT_GT(a.std_error_classic, 0.0);
+    EXPECT_NEAR(b.std_error_classic / a.std_error_classic, 1.0, 1e-8) << a.name;
+    EXPECT_NEAR(b.std_error / a.std_error, 1.0, 1e-8) << a.name;
+    EXPECT_NE(a.std_error, a.std_error_classic);
+  }
 }
 
 }  // namespace

@@ -77,6 +77,8 @@ TEST(ReadStudy, ErrorsNameTheStudyLineAndElement) {
   const std::string ship = testing::SourcePath("coefficients/mariner.xml");
   const std::string trial = testing::SourcePath("trials/mariner/turn35.csv");
   const std::string head = "<study ship=\"" + ship + "\">\n<manoeuvre spec=\"turn:35\"/>\n";
+  const std::string two_trials = "<trial file=\"" + trial + "\" manoeuvre=\"turn:35\" label=\"a\"/>\n<trial file=\"" +
+                                 trial + "\" manoeuvre=\"turn:35\" label=\"b\"/>\n";
   const struct {
     std::string body, message;
   } cases[] = {
@@ -89,6 +91,16 @@ TEST(ReadStudy, ErrorsNameTheStudyLineAndElement) {
       {"<sensitivity manoeuvre=\"turn:35\" model=\"fitted\"/>\n",
        "study.xml:3: <sensitivity>: model=\"fitted\" needs a <fit>"},
       {"<manoeuvre spec=\"turn:35\"/>\n", "study.xml:3: <manoeuvre>: manoeuvre \"turn:35\" twice"},
+      {"<trial file=\"" + trial + "\" manoeuvre=\"turn:35\"/>\n<crossval free=\"Nr\"/>\n",
+       "study.xml:4: <crossval>: cross-validation needs at least two trials"},
+      {two_trials + "<crossval free=\"Nr\" folds=\"3\" horizon=\"10,-5\"/>\n",
+       "study.xml:5: <crossval>: horizon '10,-5': expected horizons in seconds"},
+      {two_trials + "<crossval free=\"Nr\" initial_state=\"guessed\"/>\n",
+       "study.xml:5: <crossval>: initial_state=\"guessed\": expected estimated, measured or prior"},
+      {"<crossval file=\"cv.json\" free=\"Nr\"/>\n",
+       "study.xml:3: <crossval>: free= goes with a computed crossval, not with file="},
+      {"<crossval free=\"Nr\" folds=\"3\" colinearity=\"4\"/>\n",
+       "study.xml:3: <crossval>: unknown attribute 'colinearity'"},
   };
   for (const auto& c : cases) {
     const std::string path = dir + "/study.xml";
@@ -162,6 +174,50 @@ TEST(RunStudy, FitsAndPredictsASmallStudy) {
   EXPECT_EQ(*t.fit_validation.rows[4].e, measured - fitted);
   EXPECT_FALSE(t.fit_validation.rows[4].u_v.has_value());
   EXPECT_EQ(t.db_validation.compared, 0);
+}
+
+// <crossval>: the folds of `shipfit crossval` over the study's trials, its CV.json in the result; the same
+// element with file= reuses that CV.json.
+TEST(RunStudy, CrossValidatesOverTheStudysTrials) {
+  const std::string dir = testing::TempDir("workflows_study_crossval");
+  const std::string path = dir + "/cv.xml";
+  std::string trials;
+  for (const char* t : {"turn+35-raw.csv|turn:35", "zigzag+20-raw.csv|zigzag:20/20", "turn-20-raw.csv|turn:-20"}) {
+    const std::string entry = t;
+    trials += "<trial file=\"" + testing::SourcePath("trials/kvlcc2-sea/imported/" + entry.substr(0, entry.find('|'))) +
+              "\" manoeuvre=\"" + entry.substr(entry.find('|') + 1) + "\"/>\n";
+  }
+  Write(path, "<study ship=\"" + testing::SourcePath("trials/kvlcc2-sea/truth.xml") + "\">\n" + trials +
+                  "<crossval free=\"Yv,Nr\" shooting=\"single\" horizon=\"10,30\" initial_state=\"prior\" "
+                  "sigma=\"x=0.05,y=0.05,psi=0.3,u=0.01,v=0.01,r=0.2\" max_iterations=\"30\"/>\n</study>\n");
+  const Study study = ReadStudy(path);
+  ASSERT_TRUE(study.crossval.has_value());
+  EXPECT_EQ(study.crossval->trials, (std::vector<std::size_t>{0, 1, 2}));
+  EXPECT_EQ(study.crossval->horizons, (std::vector<double>{10.0, 30.0}));
+  EXPECT_EQ(study.crossval->initial_state, InitialStateMode::kPrior);
+  EXPECT_TRUE(study.crossval->setup.default_bounds);
+  StudyResult result;
+  RunStudy(study, StudyOptions(), &result);
+  ASSERT_TRUE(result.crossval.has_value());
+  EXPECT_TRUE(result.crossval->computed);
+  const Json& cv = result.crossval->data;
+  ASSERT_EQ(cv["folds"].size(), 3u);
+  EXPECT_EQ(cv["folds"][0]["held_out"][0].AsString(), study.trials[0].path);
+  EXPECT_EQ(cv["start"].size(), 2u);
+  // The truth is the start: the fit can only match it (within the noise), never improve much.
+  EXPECT_NE(cv["verdict"].AsString().find("held-out 30 s endpoint MSE"), std::string::npos) << cv["verdict"].AsString();
+
+  // Reused: the CV.json as written by shipfit crossval.
+  const std::string cv_path = dir + "/cv.json";
+  Write(cv_path, cv.Dump());
+  const std::string reuse = dir + "/reuse.xml";
+  Write(reuse, "<study ship=\"" + testing::SourcePath("trials/kvlcc2-sea/truth.xml") + "\">\n<crossval file=\"cv.json\"/>\n</study>\n");
+  const Study again = ReadStudy(reuse);
+  StudyResult reused;
+  RunStudy(again, StudyOptions(), &reused);
+  ASSERT_TRUE(reused.crossval.has_value());
+  EXPECT_FALSE(reused.crossval->computed);
+  EXPECT_EQ(reused.crossval->data.Dump(), cv.Dump());
 }
 
 TEST(RunStudy, AnUncertaintyOfTheTrialsManoeuvreGivesU_V) {

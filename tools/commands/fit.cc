@@ -85,6 +85,9 @@ void RegisterFitSetupOptions(CLI::App* cmd, FitArgs* args) {
                   "Standard errors: the cluster-robust covariance with time blocks of S seconds of each trial as "
                   "clusters (default 10; 0 = only the classic covariance, which takes the residuals as independent)")
       ->check(NumberRange(0.0, 1e5, false, "s"));
+  cmd->add_option("--continuity", args->continuity, "Multiple shooting: continuity-gap sigma / measurement sigma "
+                  "(default 0 = 0.02 with multiple:S, whose result is the answer; 1 under auto, before the polish)")
+      ->check(NumberRange(0.0, 1e3, false, ""));
 }
 
 void RegisterFit(CLI::App* cmd, FitArgs* args) {
@@ -130,6 +133,7 @@ IdentificationOptions MakeIdentificationOptions(const FitArgs& args) {
     options.reference_speed = args.reference_speed;
   }
   options.cluster_length = args.clusters;
+  options.continuity_factor = args.continuity;
   return options;
 }
 

@@ -42,6 +42,7 @@ struct FitArgs : ShipArgs, ThreadsArgs {
   double step = 1.0;
   double reference_speed = 0.0;  // Abkowitz approach speed for every trial; 0 = the set's U0 (or U0 n / n0)
   double clusters = 10.0;        // [s] robust covariance time blocks; 0 = classic only
+  double continuity = 0.0;       // continuity sigma / measurement sigma; 0 = the shooting's default
 };
 
 // The fit's setup and identification options (everything but the outputs), shared with `crossval`.

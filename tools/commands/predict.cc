@@ -45,19 +45,6 @@ void RegisterPredict(CLI::App* cmd, PredictArgs* args) {
       "--trial trials/mariner/turn35.csv --report PRED.json --out-dir predictions");
 }
 
-std::vector<double> ParseHorizons(const std::string& text, const std::string& option) {
-  std::vector<double> out;
-  if (Trim(text).empty()) return out;
-  for (const std::string& item : Split(text, ',')) {
-    double h = 0.0;
-    if (!ParseDecimal(Trim(item), &h) || !(h > 0) || h > 1e5) {
-      throw InputError(option + " '" + text + "': expected horizons in seconds, e.g. 10,30,60,90 (each in (0, 1e5])");
-    }
-    out.push_back(h);
-  }
-  return out;
-}
-
 int RunPredict(const PredictArgs& args) {
   PredictionOptions options;
   EnumFromString(kClosedLoopTable, args.closed_loop, &options.closed_loop);

@@ -31,8 +31,6 @@ struct PredictArgs : ShipArgs, IntegratorArgs {
 // bound to *args (which must outlive parsing).
 void RegisterPredict(CLI::App* cmd, PredictArgs* args);
 int RunPredict(const PredictArgs& args);
-// "10,30,60" -> {10, 30, 60} [s]; "" -> none. @throws InputError naming `option`.
-std::vector<double> ParseHorizons(const std::string& text, const std::string& option);
 
 }  // namespace shipfit::tools
 

@@ -44,10 +44,11 @@ std::string PageHtml(report::Context* c) {
   const std::string fit = FitSection(c);
   const std::string sensitivity = SensitivitySection(c);
   const std::string uncertainty = UncertaintySection(c);
+  const std::string crossval = CrossvalSection(c);
   const std::string reproduce = ReproduceSection(*c);
   // The glance comes first but sums up the findings the sections collected.
   body += Header(*c) + Toc(*c) + Glance(*c) + ship + manoeuvres + validation + fit + sensitivity + uncertainty +
-          reproduce;
+          crossval + reproduce;
   body += "<footer>shipfit " + std::string(SHIPFIT_VERSION_STRING) + " &middot; " +
           std::to_string(c->figures.ids().size()) +
           " figures &middot; self-contained: nothing is loaded from the network or from other files.</footer>\n";

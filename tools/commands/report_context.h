@@ -98,6 +98,7 @@ std::string ValidationSection(Context* c);            // report_sections_validat
 std::string FitSection(Context* c);                   // report_sections_fit.cc
 std::string SensitivitySection(Context* c);           // report_sections_sensitivity.cc
 std::string UncertaintySection(Context* c);           // report_sections_uncertainty.cc
+std::string CrossvalSection(Context* c);               // report_sections_crossval.cc
 std::string ReproduceSection(const Context& c);       // report_sections_reproduce.cc
 
 }  // namespace shipfit::tools::report

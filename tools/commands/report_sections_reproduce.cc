@@ -12,6 +12,7 @@
 
 #include "commands/common.h"
 #include "commands/report_context.h"
+#include "shipfit/core/enum_table.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/text.h"
@@ -41,6 +42,24 @@ std::string Quote(const std::string& s) {
   return q + "'";
 }
 
+
+// The `shipfit crossval` line of the study's <crossval>.
+std::string CrossvalCommand(const Context& c, const std::string& ship, const std::string& set) {
+  const StudyCrossval& a = *c.crossval->a;
+  std::string cmd = "shipfit crossval --ship " + ship + set;
+  for (std::size_t k : a.trials) cmd += " --trial " + Quote(c.study.trials[k].path);
+  cmd += " --free " + Quote(a.setup.free) + " --folds " + a.folds + " --shooting " + a.setup.shooting +
+         " --max-iterations " + std::to_string(a.max_iterations) + " --initial-state " +
+         EnumToString(kInitialStateModeTable, a.initial_state);
+  std::string horizons;
+  for (double h : a.horizons) horizons += (horizons.empty() ? "" : ",") + FormatDouble(h);
+  cmd += " --horizon " + horizons;
+  if (a.setup.collinearity != FitSetupOptions().collinearity) cmd += " --collinearity " + FormatDouble(a.setup.collinearity);
+  if (!a.setup.default_bounds) cmd += " --no-default-bounds";
+  if (!a.setup.sigma.empty()) cmd += " --sigma " + Quote(a.setup.sigma);
+  if (a.setup.prior_sigma > 0) cmd += " --prior-sigma " + FormatDouble(a.setup.prior_sigma);
+  return cmd + " --report cv.json\n";
+}
 
 }  // namespace
 
@@ -121,6 +140,7 @@ std::string ReproduceSection(const Context& c) {
             (coefs.empty() ? "" : " --coefficients " + coefs) + " --samples " + std::to_string(r.a->samples) +
             " --seed " + std::to_string(r.a->seed) + " --summary uq.json\n";
   }
+  if (c.crossval && c.crossval->computed) cmds += CrossvalCommand(c, ship, set);
   h += "<h3>Equivalent commands</h3>\n<p>The report calls the library directly; these commands compute the same "
        "results one by one (file names are examples).</p>\n<pre>" + Esc(cmds) + "</pre>\n";
   h += "<h3>Study file</h3>\n<pre>" + Esc(c.study.text) + "</pre>\n";

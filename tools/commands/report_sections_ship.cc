@@ -37,6 +37,7 @@ std::string Toc(const Context& c) {
   if (c.has_fit) t += "<li><a href=\"#fit\">Fit of the coefficients</a></li>";
   if (!c.sensitivities.empty()) t += "<li><a href=\"#sensitivity\">Sensitivity</a></li>";
   if (!c.uncertainties.empty()) t += "<li><a href=\"#uncertainty\">Uncertainty</a></li>";
+  if (c.crossval) t += "<li><a href=\"#crossval\">Cross-validation</a></li>";
   t += "<li><a href=\"#reproduce\">How this report was made</a></li></ol></nav>\n";
   return t;
 }

@@ -49,5 +49,7 @@ for entry in "${runs[@]}"; do
   "$shipfit" import --in "$here/nmea/$name.nmea" --rate 10 --origin "$origin" --execute auto $cut \
     --out "$nomargin/$name-nmea.csv" >/dev/null
 done
+# the start of the tutorial and of trials/kvlcc2-sea-study.xml: the wind coefficients from the windage areas
+"$shipfit" fill --ship "$here/start.xml" --only wind_cx,wind_cy,wind_cn --out "$here/start-wind.xml" >/dev/null
 SEA_NOMARGIN_DIR="$nomargin" "$py" "$here/generate.py" score "$shipfit" | tee "$here/imported/score.txt"
-echo "regenerated $here/{truth.xml,raw,nmea,truth,imported}"
+echo "regenerated $here/{truth.xml,start-wind.xml,raw,nmea,truth,imported}"

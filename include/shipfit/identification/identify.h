@@ -137,7 +137,18 @@ struct SolverSettings {
   // coefficients)" goes to stderr. Ordinary fits evaluate nothing extra.
   double time_iteration_above = 5e5;
   double note_iteration_above_s = 3.0;
+  // The covariance (docs/identification.md, "Long records"): up to this many parameters (free coefficients
+  // and variable node states) the classic covariance comes from the SVD of the dense Jacobian; above it the
+  // node states are eliminated by a sparse Cholesky factorisation of J^T J (Schur complement), at a cost
+  // linear in the number of segments. Both use one fixed column order, so the result does not depend on
+  // where the parameter blocks sit in memory.
+  int dense_covariance_parameters = 1000;
+  // Up to this many parameters the cluster-robust covariance is the jackknife (CR3), above it CR1.
+  int jackknife_covariance_parameters = 150;
 };
+
+constexpr double kContinuityBeforePolish = 1.0;
+constexpr double kContinuityMultiple = 0.02;
 
 struct IdentificationOptions {
   ShootingType shooting = ShootingType::kAuto;  // kAuto: multiple shooting, then a single-shooting polish
@@ -162,7 +173,13 @@ struct IdentificationOptions {
   // diverged simulation (besides the model's DivergenceLimits). 0 switches a check off.
   double envelope_speed = 2.0;
   double envelope_yaw = 3.0;
-  double continuity_factor = 1.0; // continuity sigma = factor * measurement sigma of each state
+  // Continuity sigma = factor * measurement sigma of each state; 0 = the shooting's own:
+  // kContinuityBeforePolish under kAuto (the multiple-shooting stage only leads the polish, gaps at the noise
+  // level help it along), kContinuityMultiple under kMultiple (its result is the answer: with correlated
+  // noise, gaps as large as the noise let the node states absorb it and bias the coefficients; docs/
+  // identification.md, "Long records").
+  double continuity_factor = 0.0;
+  double ContinuityFactor() const;
   // The standard errors: the cluster-robust (sandwich) covariance with each trial's time blocks of this
   // many seconds as clusters (residuals of a record sampled at 10 Hz are correlated over seconds; the
   // classic covariance then understates the errors many times); 0 = the classic covariance only

@@ -120,6 +120,23 @@ struct TornadoPlotOptions {
 // @throws InputError when there is no "elasticities" array or a requested metric has no entry.
 Figure TornadoPlot(const Json& sensitivity, const TornadoPlotOptions& options);
 
+// One held-out horizon of a cross-validation (CV.json): per fold the endpoint MSE of the start model
+// and of the fitted one over the fold's held-out windows, and the same pooled over every fold.
+struct CrossValidationPanel {
+  double horizon_s = 0;
+  std::vector<std::string> folds;        // labels, e.g. "1: turn35"
+  std::vector<double> start, fitted;     // [m^2] per fold (NaN: no window)
+  double pooled_start = 0, pooled_fitted = 0;
+};
+struct CrossValidationPlotOptions {
+  std::string title;
+  std::string subtitle;
+  int width = 900;
+};
+// Horizontal grouped bars per fold (start vs fitted held-out endpoint MSE at one horizon), the pooled
+// values as dashed lines; a fold whose fitted bar is shorter improved on its start.
+Figure CrossValidationPlot(const CrossValidationPanel& panel, const CrossValidationPlotOptions& options);
+
 struct HistogramPanel {
   std::string metric;            // NumericMetrics() key, e.g. "tactical_diameter_m"
   std::vector<double> values;    // the samples (non-finite ignored)

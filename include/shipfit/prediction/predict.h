@@ -134,6 +134,10 @@ void Predict(const Model& model, const std::vector<PredictionTrial>& trials, con
 void PredictWindows(const Model& model, const std::vector<PredictionTrial>& trials, const PredictionOptions& options,
                     std::vector<WindowPrediction>* windows, std::vector<HorizonSummary>* horizons);
 
+// "10,30,60" -> {10, 30, 60} [s] (PredictionOptions::horizons); "" -> none. @throws InputError naming
+// `option` (a command-line option, a study attribute) unless each is a number in (0, 1e5].
+std::vector<double> ParseHorizons(const std::string& text, const std::string& option);
+
 // The window starts of horizon H in a trial (file times of the first samples), and each window's last
 // sample index: see PredictionOptions::horizons.
 std::vector<std::pair<std::size_t, std::size_t>> CutWindows(const Trajectory& trial, double horizon);

@@ -8,6 +8,7 @@
 //     <fit free="Yv,Yr,Nv,Nr,Yd,Nd" trials="turn35,zigzag20"/>
 //     <sensitivity manoeuvre="turn:35" coefficients="Yv,Yr,Nv,Nr,Yd,Nd" metrics="tactical_diameter_m"/>
 //     <uncertainty manoeuvre="turn:35" sigma="0.05" samples="300" seed="1"/>
+//     <crossval free="auto" folds="loto" horizon="10,30,60" sigma="x=0.05,y=0.05"/>
 //     <reference ship="mariner/truth.xml"/>
 //   </study>
 //
@@ -34,6 +35,7 @@
 #include "shipfit/models/model.h"
 #include "shipfit/prediction/predict.h"
 #include "shipfit/trials/trajectory.h"
+#include "shipfit/workflows/fit.h"
 #include "shipfit/workflows/validation.h"
 
 namespace shipfit {
@@ -94,6 +96,21 @@ struct StudyUncertainty {
   bool fitted = false;              // around the fitted coefficients (always with from="fit")
 };
 
+// <crossval>: `shipfit crossval` over the study's trials (docs/identification.md "Cross-validation"): the
+// fit's settings (free, including auto[:LIST], bounds, shooting, sigmas, initial state) plus the folds and
+// the held-out horizons; or file= a CV.json to reuse.
+struct StudyCrossval {
+  int line = 0;
+  std::string file;                 // resolved CV.json to reuse ("" = compute)
+  Json reused;
+  std::vector<std::size_t> trials;  // indices into Study::trials (default: every trial)
+  FitSetupOptions setup;            // free, collinearity, default_bounds, shooting, sigma, prior_sigma
+  std::string folds = "loto";
+  std::vector<double> horizons = {10.0, 30.0, 60.0};
+  InitialStateMode initial_state = InitialStateMode::kEstimated;
+  int max_iterations = 100;
+};
+
 struct StudyReference {
   int line = 0;
   std::string file, path, id, set, label;
@@ -118,6 +135,7 @@ struct Study {
   std::vector<StudySensitivity> sensitivities;
   std::vector<StudyUncertainty> uncertainties;
   std::optional<StudyReference> reference;
+  std::optional<StudyCrossval> crossval;
   std::vector<std::string> input_files;  // every file read, resolved, in order
 
   const Ship& ship() const { return db.FindShip(ship_id); }
@@ -207,6 +225,13 @@ struct StudyUncertaintyResult {
   std::string error;                  // from="fit" without a covariance
 };
 
+struct StudyCrossvalResult {
+  const StudyCrossval* a = nullptr;
+  Json data;                          // CV.json (CrossValidationResult::ToJson()) or the reused file
+  bool computed = false;
+  double seconds = 0;
+};
+
 struct StudyResult {
   std::shared_ptr<const Model> db_model;
   double length = 0, beam = 0, u0 = 0;   // L, B (particular, else 0), the model's design speed
@@ -222,6 +247,7 @@ struct StudyResult {
   std::vector<StudyTrialResult> trials;   // one per Study::trials
   std::vector<StudySensitivityResult> sensitivities;
   std::vector<StudyUncertaintyResult> uncertainties;
+  std::optional<StudyCrossvalResult> crossval;
 
   const Model& model(bool fitted) const { return fitted && fit_model ? *fit_model : *db_model; }
 };
