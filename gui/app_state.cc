@@ -627,7 +627,7 @@ SimulationRun AppState::SimulateRun(const Model& model, const std::vector<double
         r.characteristics =
             ComputeCharacteristics(r.trajectory, spec, r.length, r.approach_speed, &r.characteristics_text);
       } catch (const std::exception& e) {
-        r.characteristics = Json();
+        r.characteristics = ManoeuvreCharacteristics();
         r.characteristics_error = e.what();
       }
     }
@@ -660,7 +660,7 @@ bool AppState::LoadTrial(const std::string& path) {
 
 void AppState::UpdateTrialCharacteristics() {
   if (!trial_) return;
-  trial_->characteristics = Json();
+  trial_->characteristics = ManoeuvreCharacteristics();
   trial_->characteristics_error.clear();
   if (trial_->manoeuvre.empty()) {
     trial_->characteristics_error = "the trial names no manoeuvre (no '# manoeuvre:' line)";
@@ -679,7 +679,7 @@ void AppState::UpdateTrialCharacteristics() {
     options.ship = ship();
     TrialAnalysis analysis;
     AnalyseTrial(trial_->data, ManoeuvreSpec::Parse(trial_->manoeuvre), options, &analysis);
-    trial_->characteristics = std::move(analysis.summary);
+    trial_->characteristics = std::move(analysis.characteristics);
   } catch (const std::exception& e) {
     trial_->characteristics_error = e.what();
   }

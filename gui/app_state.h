@@ -8,7 +8,7 @@
 //   state.SetManoeuvreSpec("turn:35");
 //   state.SetCoefficient("Nd", -0.002);                       // stored convention, as in the file
 //   const SimulationRun& run = state.Current();               // re-simulates when something changed
-//   double advance = run.characteristics["advance_m"].AsNumber();
+//   double advance = *run.characteristics.turning->advance;   // typed (characteristics/characteristics.h)
 //   state.Save("coefficients/mariner.xml");                   // atomic, keeps mariner.xml.bak
 //
 // Nothing here throws on bad input: every failure is a message in log() and a false return, and
@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "shipfit/characteristics/characteristics.h"
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/enum_table.h"
 #include "shipfit/core/json.h"
@@ -122,7 +123,7 @@ struct SimulationRun {
   double approach_speed = 0.0; // U0 used [m/s]
   double beam = 0.0;           // B [m] for the ship outline: particular B, else L / 7
   bool beam_assumed = false;
-  Json characteristics;        // ComputeCharacteristics(); null when not computable
+  ManoeuvreCharacteristics characteristics;  // ComputeCharacteristics(); empty when not computable
   std::string characteristics_text;
   std::string characteristics_error;
   double seconds = 0.0;        // wall-clock time of Simulate() + ComputeCharacteristics()
@@ -134,7 +135,7 @@ struct TrialOverlay {
   std::string path;
   Trajectory data;
   std::string manoeuvre;       // from the file's comment, "" when absent
-  Json characteristics;        // null when the manoeuvre is unknown or not computable
+  ManoeuvreCharacteristics characteristics;  // empty when the manoeuvre is unknown or not computable
   std::string characteristics_error;
 };
 

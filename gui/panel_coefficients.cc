@@ -181,7 +181,7 @@ void DrawCoefficientsTab(Session* s) {
     series.push_back({"simulated " + run.spec.text, &run.trajectory, kColourSimulated, 2.5f, 0.0f, false, true});
     const float height = std::min(ImGui::GetContentRegionAvail().y * 0.62f, kMiniTrackWidth + 40.0f);
     DrawTrack("coefficients_track", s, &s->ui.mini_view, ImVec2(0, height), series, run.length, run.beam);
-    if (!run.characteristics.IsNull()) {
+    if (!run.characteristics.empty()) {
       for (const MetricRow& row : MetricRows(run.characteristics)) {
         if (!IsCharacteristicMetric(row.key) || !row.value) continue;
         if (row.key != "advance_m" && row.key != "tactical_diameter_m" && row.key != "transfer_m" &&

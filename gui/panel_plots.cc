@@ -46,14 +46,14 @@ std::string BaseName(const std::string& path) {
 }
 
 void DrawCharacteristicsSummary(Session* s, const SimulationRun& run) {
-  if (run.characteristics.IsNull()) {
+  if (run.characteristics.empty()) {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("No characteristics%s%s", run.characteristics_error.empty() ? "" : ": ",
                         run.characteristics_error.c_str());
     ImGui::PopTextWrapPos();
     return;
   }
-  const Json& j = run.characteristics;
+  const ManoeuvreCharacteristics& j = run.characteristics;
   if (ImGui::BeginTable("summary", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("characteristic");
     ImGui::TableSetupColumn("value");
@@ -74,15 +74,17 @@ void DrawCharacteristicsSummary(Session* s, const SimulationRun& run) {
       const std::string base = row.key.size() > 2 && row.key.compare(row.key.size() - 2, 2, "_m") == 0
                                    ? row.key.substr(0, row.key.size() - 2) + "_L"
                                    : "";
-      if (!base.empty() && j[base].type() == Json::Type::kNumber) ImGui::Text("%.2f", j[base].AsNumber());
+      if (const std::optional<double> ratio = base.empty() ? std::nullopt : FindMetric(j, base)) {
+        ImGui::Text("%.2f", *ratio);
+      }
     }
     ImGui::EndTable();
   }
   ImGui::Spacing();
   const TrialOverlay* trial = s->state.trial();
-  const Json* measured =
-      trial != nullptr && trial->manoeuvre == run.spec.text && !trial->characteristics.IsNull() ? &trial->characteristics
-                                                                                                : nullptr;
+  const ManoeuvreCharacteristics* measured =
+      trial != nullptr && trial->manoeuvre == run.spec.text && !trial->characteristics.empty() ? &trial->characteristics
+                                                                                               : nullptr;
   DrawImoTable("imo_summary", j, measured, /*compact=*/true);
 }
 

@@ -92,13 +92,13 @@ void DrawCharacteristicsTab(Session* s) {
                       run.status.statistics.steps, run.status.statistics.rejected, run.trajectory.size(),
                       run.seconds * 1e3,
                       run.status.reason == SimulationStatus::kManoeuvreComplete ? "manoeuvre complete" : "end time");
-  if (run.characteristics.IsNull()) {
+  if (run.characteristics.empty()) {
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kColourFail), "No characteristics: %s",
                        run.characteristics_error.c_str());
     return;
   }
   const TrialOverlay* trial = state.trial();
-  const bool with_trial = trial != nullptr && !trial->characteristics.IsNull();
+  const bool with_trial = trial != nullptr && !trial->characteristics.empty();
   const std::vector<MetricRow> rows = MetricRows(run.characteristics);
   const std::vector<MetricRow> measured = with_trial ? MetricRows(trial->characteristics) : std::vector<MetricRow>();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -140,11 +140,11 @@ void DrawCharacteristicsTab(Session* s) {
   if (trial != nullptr && !with_trial) {
     ImGui::TextDisabled("measured: %s", trial->characteristics_error.c_str());
   }
-  const Json& notes = run.characteristics["notes"];
-  if (notes.type() == Json::Type::kArray && notes.size() > 0) {
+  const std::vector<std::string>& notes = run.characteristics.notes();
+  if (!notes.empty()) {
     ImGui::Spacing();
     ImGui::TextUnformatted("Notes");
-    for (std::size_t i = 0; i < notes.size(); ++i) ImGui::BulletText("%s", notes[i].AsString().c_str());
+    for (const std::string& note : notes) ImGui::BulletText("%s", note.c_str());
   }
   ImGui::Spacing();
   if (ImGui::CollapsingHeader("Report (as `shipfit simulate` prints it)", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -338,24 +338,18 @@ void DrawRunStatus(Session* s) {
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kColourFail), "%s", run.error.c_str());
     ImGui::PopTextWrapPos();
   }
-  const Json& imo = run.characteristics["imo"];
   ImGui::PushTextWrapPos(0.0f);
-  if (imo.type() == Json::Type::kObject) {
-    for (const auto& [key, c] : imo.members()) {
-      std::string label = key;
-      for (char& ch : label) {
-        if (ch == '_') ch = ' ';
-      }
-      if (c["pass"].type() != Json::Type::kBool) {
-        ImGui::TextDisabled("IMO %s: not reached", label.c_str());
-        continue;
-      }
-      const bool pass = c["pass"].AsBool();
-      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(pass ? kColourPass : kColourFail), "IMO %s %.1f <= %.1f %s: %s",
-                         label.c_str(), c["value"].AsNumber(), c["limit"].AsNumber(),
-                         c["unit"].type() == Json::Type::kString ? c["unit"].AsString().c_str() : "",
-                         pass ? "pass" : "FAIL");
+  for (const CriterionCheck& c : run.characteristics.imo()) {
+    std::string label = c.key;
+    for (char& ch : label) {
+      if (ch == '_') ch = ' ';
     }
+    if (!c.evaluated) {
+      ImGui::TextDisabled("IMO %s: not reached", label.c_str());
+      continue;
+    }
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(c.pass ? kColourPass : kColourFail), "IMO %s %.1f <= %.1f %s: %s",
+                       label.c_str(), c.value, c.limit, c.unit.c_str(), c.pass ? "pass" : "FAIL");
   }
   ImGui::PopTextWrapPos();
 }

@@ -132,26 +132,26 @@ void DrawFrame(Session* s) {
 
 // ---- shared helpers -----------------------------------------------------------------------------
 
-std::vector<MetricRow> MetricRows(const Json& characteristics) {
+std::vector<MetricRow> MetricRows(const ManoeuvreCharacteristics& characteristics) {
   std::vector<MetricRow> rows;
-  if (characteristics.type() != Json::Type::kObject) return rows;
-  for (const auto& [key, value] : characteristics.members()) {
-    if (value.type() == Json::Type::kNumber || value.type() == Json::Type::kNull) {
-      MetricRow row;
-      row.key = key;
-      SplitKey(key, &row.label, &row.unit);
-      if (value.type() == Json::Type::kNumber) row.value = value.AsNumber();
+  if (characteristics.empty()) return rows;
+  for (const MetricDefinition& metric : MetricTable(characteristics.kind())) {
+    MetricRow row;
+    row.key = metric.name;
+    SplitKey(row.key, &row.label, &row.unit);
+    const std::optional<std::vector<double>> values =
+        metric.values != nullptr ? metric.values(characteristics) : std::nullopt;
+    if (metric.value != nullptr || !values) {  // a scalar, or a list not reached at all
+      if (metric.value != nullptr) row.value = metric.value(characteristics);
       rows.push_back(row);
-    } else if (value.type() == Json::Type::kArray) {
-      for (std::size_t i = 0; i < value.size(); ++i) {
-        if (value[i].type() != Json::Type::kNumber) continue;
-        MetricRow row;
-        row.key = key + "_" + std::to_string(i + 1);
-        SplitKey(key, &row.label, &row.unit);
-        row.label += " " + std::to_string(i + 1);
-        row.value = value[i].AsNumber();
-        rows.push_back(row);
-      }
+      continue;
+    }
+    for (std::size_t i = 0; i < values->size(); ++i) {
+      MetricRow entry = row;
+      entry.key = row.key + "_" + std::to_string(i + 1);
+      entry.label += " " + std::to_string(i + 1);
+      entry.value = (*values)[i];
+      rows.push_back(entry);
     }
   }
   return rows;
@@ -164,13 +164,14 @@ std::string FormatMetric(double value, const std::string& unit) {
   return buf;
 }
 
-void DrawImoTable(const char* id, const Json& simulated, const Json* measured, bool compact) {
-  const Json& imo = simulated["imo"];
-  if (imo.type() != Json::Type::kObject || imo.size() == 0) {
+void DrawImoTable(const char* id, const ManoeuvreCharacteristics& simulated, const ManoeuvreCharacteristics* measured,
+                  bool compact) {
+  const std::vector<CriterionCheck>& imo = simulated.imo();
+  if (imo.empty()) {
     ImGui::TextDisabled("No IMO criterion applies to this manoeuvre.");
     return;
   }
-  const bool two = measured != nullptr && measured->Has("imo");
+  const bool two = measured != nullptr && measured->has_imo();
   const int columns = (two ? 6 : 5) - (compact ? 1 : 0);
   if (!ImGui::BeginTable(id, columns, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit))
     return;
@@ -181,50 +182,47 @@ void DrawImoTable(const char* id, const Json& simulated, const Json* measured, b
   ImGui::TableSetupColumn("result");
   if (two) ImGui::TableSetupColumn("measured");
   ImGui::TableHeadersRow();
-  auto result_cell = [](const Json& c) {
-    if (c["pass"].type() != Json::Type::kBool) {
+  auto result_cell = [](const CriterionCheck& c) {
+    if (!c.evaluated) {
       ImGui::TextDisabled("not reached");
-    } else if (c["pass"].AsBool()) {
+    } else if (c.pass) {
       ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kColourPass), "PASS");
     } else {
       ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kColourFail), "FAIL");
     }
   };
-  for (const auto& [key, c] : imo.members()) {
+  for (const CriterionCheck& c : imo) {
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0);
-    std::string label = key;
+    std::string label = c.key;
     for (char& ch : label) {
       if (ch == '_') ch = ' ';
     }
     ImGui::TextUnformatted(label.c_str());
-    if (ImGui::IsItemHovered() && c["rule"].type() == Json::Type::kString) {
-      ImGui::SetTooltip("%s", c["rule"].AsString().c_str());
-    }
-    const std::string unit = c["unit"].type() == Json::Type::kString ? c["unit"].AsString() : "";
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.rule.c_str());
     int column = 1;
     ImGui::TableSetColumnIndex(column++);
-    if (c["value"].type() == Json::Type::kNumber) ImGui::TextUnformatted(FormatMetric(c["value"].AsNumber(), unit).c_str());
+    if (c.evaluated) ImGui::TextUnformatted(FormatMetric(c.value, c.unit).c_str());
     else ImGui::TextDisabled("-");
     ImGui::TableSetColumnIndex(column++);
-    if (c["limit"].type() == Json::Type::kNumber) ImGui::TextUnformatted(FormatMetric(c["limit"].AsNumber(), unit).c_str());
+    ImGui::TextUnformatted(FormatMetric(c.limit, c.unit).c_str());
     if (!compact) {
       ImGui::TableSetColumnIndex(column++);
-      if (c["margin"].type() == Json::Type::kNumber) ImGui::Text("%+.1f", c["margin"].AsNumber());
+      if (c.evaluated) ImGui::Text("%+.1f", c.margin);
     }
     ImGui::TableSetColumnIndex(column++);
     result_cell(c);
     if (two) {
       ImGui::TableSetColumnIndex(column);
-      const Json& m = (*measured)["imo"][key];
-      if (m.IsNull()) {
+      const CriterionCheck* m = measured->FindCriterion(c.key);
+      if (m == nullptr) {
         ImGui::TextDisabled("-");
       } else {
-        if (m["value"].type() == Json::Type::kNumber) {
-          ImGui::Text("%.1f", m["value"].AsNumber());
+        if (m->evaluated) {
+          ImGui::Text("%.1f", m->value);
           ImGui::SameLine();
         }
-        result_cell(m);
+        result_cell(*m);
       }
     }
   }

@@ -56,16 +56,17 @@ void DrawTrack(const char* id, Session* session, PlotView* view, ImVec2 size, co
 
 // A characteristics row: "advance_m" -> label "advance", unit "m".
 struct MetricRow {
-  std::string key;     // NumericMetrics() name (arrays: key_1, key_2, ...)
+  std::string key;     // the metric table's name (lists: key_1, key_2, ...)
   std::string label;
   std::string unit;
   std::optional<double> value;  // nullopt: not reached (null)
 };
-// Every numeric (or null) top-level entry and numeric array entry, in the JSON's order.
-std::vector<MetricRow> MetricRows(const Json& characteristics);
-// The IMO criteria table ("imo" object) of one or two characteristics JSONs; compact: without the
-// margin column, for narrow panels.
-void DrawImoTable(const char* id, const Json& simulated, const Json* measured, bool compact = false);
+// Every metric of the characteristics' metric table (Metrics()), in its order.
+std::vector<MetricRow> MetricRows(const ManoeuvreCharacteristics& characteristics);
+// The IMO criteria table of one or two characteristics; compact: without the margin column, for
+// narrow panels.
+void DrawImoTable(const char* id, const ManoeuvreCharacteristics& simulated, const ManoeuvreCharacteristics* measured,
+                  bool compact = false);
 // A value as the tables show it: lengths, times and angles to 0.1, dimensionless to 3 digits.
 std::string FormatMetric(double value, const std::string& unit);
 // Time of the first heading change of `degrees` from the first sample, linearly interpolated.

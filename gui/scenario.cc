@@ -626,7 +626,7 @@ Json ScenarioRunner::Sidecar(Session* session, const std::string& image, int wid
   sim.Set("valid", run.valid).Set("error", run.error).Set("samples", static_cast<unsigned long>(run.trajectory.size()));
   sim.Set("seconds", run.seconds).Set("steps", static_cast<double>(run.status.statistics.steps));
   j.Set("simulation", sim);
-  j.Set("characteristics", run.characteristics);
+  j.Set("characteristics", ToJson(run.characteristics));
 
   Json plots = Json::Array();
   for (const PlotRecord& p : session->plots) {

@@ -41,7 +41,8 @@ TEST(AppState, OpensTheMarinerAndSimulatesLikeTheLibrary) {
   const SimulationRun& run = state.Current();
   ASSERT_TRUE(run.valid) << run.error;
   EXPECT_TRUE(run.error.empty());
-  EXPECT_EQ(run.characteristics["advance_m"].type(), Json::Type::kNumber);
+  ASSERT_TRUE(run.characteristics.turning.has_value());
+  EXPECT_TRUE(run.characteristics.turning->advance.has_value());
 
   const Database db = ReadDatabase(Mariner());
   const AbkowitzModel model = AbkowitzModel::Build(db.ships[0], db.ships[0].sets[0], ModelOptions());
@@ -89,13 +90,13 @@ TEST(AppState, MissingShipSetOrCoefficientIsAMessage) {
 TEST(AppState, EditsChangeTheRunAndRevertToTheFileText) {
   AppState state;
   ASSERT_TRUE(state.OpenDatabase(Mariner(), false));
-  const double advance = state.Current().characteristics["advance_m"].AsNumber();
+  const double advance = state.Current().characteristics.turning->advance.value();
   ASSERT_TRUE(state.SetCoefficient("Nd", -0.002));
   EXPECT_TRUE(state.IsEdited("Nd"));
   EXPECT_EQ(state.NumEdits(), 1);
   EXPECT_EQ(state.EditedNames(), std::vector<std::string>{"Nd"});
   EXPECT_EQ(state.set()->Find("Nd")->quantity.text, "-0.002");
-  const double edited = state.Current().characteristics["advance_m"].AsNumber();
+  const double edited = state.Current().characteristics.turning->advance.value();
   EXPECT_GT(std::abs(edited - advance), 1.0);
   ASSERT_TRUE(state.ScaleCoefficient("Yv", 1.1));
   EXPECT_NEAR(state.set()->Find("Yv")->value(), 1.1 * -1160e-5, 1e-15);
@@ -106,7 +107,7 @@ TEST(AppState, EditsChangeTheRunAndRevertToTheFileText) {
   ASSERT_TRUE(state.RevertCoefficient("Nd"));
   EXPECT_EQ(state.set()->Find("Nd")->quantity.text, "-139e-5");
   EXPECT_EQ(state.NumEdits(), 0);
-  EXPECT_DOUBLE_EQ(state.Current().characteristics["advance_m"].AsNumber(), advance);
+  EXPECT_DOUBLE_EQ(state.Current().characteristics.turning->advance.value(), advance);
   ASSERT_TRUE(state.SetCoefficient("Nr", -0.002));
   ASSERT_TRUE(state.SelectSet("chislett1965-linear"));
   ASSERT_TRUE(state.SetCoefficient("Nr", -0.003));
@@ -182,25 +183,25 @@ TEST(AppState, LinearTermsAreTheSetsDegreeOneTerms) {
   }
   const SimulationRun& linear = state.Current();
   ASSERT_TRUE(linear.valid) << linear.error;
-  EXPECT_GT(std::abs(linear.characteristics["tactical_diameter_m"].AsNumber() -
-                     full.characteristics["tactical_diameter_m"].AsNumber()),
+  EXPECT_GT(std::abs(linear.characteristics.turning->tactical_diameter.value() -
+                     full.characteristics.turning->tactical_diameter.value()),
             10.0);
 }
 
 TEST(AppState, DriftCorrectionAndIntegratorSettingsReachTheRun) {
   AppState state;
   ASSERT_TRUE(state.OpenDatabase(Mariner(), false));
-  const double plain = state.Current().characteristics["tactical_diameter_m"].AsNumber();
+  const double plain = state.Current().characteristics.turning->tactical_diameter.value();
   state.SetDriftCorrection(true);
   EXPECT_TRUE(state.model()->options().drift_correction);
-  const double corrected = state.Current().characteristics["tactical_diameter_m"].AsNumber();
+  const double corrected = state.Current().characteristics.turning->tactical_diameter.value();
   EXPECT_GT(std::abs(corrected - plain), 1.0);
   state.SetIntegrator(IntegratorType::kRk4);
   EXPECT_TRUE(state.SetStep(0.1));
   EXPECT_FALSE(state.SetStep(-1.0));
   EXPECT_FALSE(state.SetTolerance(2.0));
   EXPECT_TRUE(state.Current().valid);
-  EXPECT_NEAR(state.Current().characteristics["tactical_diameter_m"].AsNumber(), corrected, 0.5);
+  EXPECT_NEAR(state.Current().characteristics.turning->tactical_diameter.value(), corrected, 0.5);
 }
 
 TEST(AppState, ManoeuvreSpecAndInputsRoundTrip) {
@@ -264,7 +265,7 @@ TEST(Elasticity, AreTheLibrarysAtTheWorkingValues) {
     Simulate(*request.model, request.spec, request.options.simulation, &run, &p);
     std::string text;
     return ComputeCharacteristics(run, request.spec, request.model->length(), request.model->design_speed(), &text)
-        ["advance_m"].AsNumber();
+        .turning->advance.value();
   };
   const double expected = (advance(1 + 1e-3) - advance(1 - 1e-3)) / (2e-3 * advance(1.0));
   ASSERT_TRUE(result.elasticity[static_cast<std::size_t>(nd)][m]);
@@ -394,12 +395,12 @@ TEST(AppState, SimulatesAnMmgShipWithRevolutionsAndWindControls) {
   AppState state;
   ASSERT_TRUE(state.OpenDatabase(shipfit::testing::SourcePath("coefficients/kvlcc2.xml"), false));
   ASSERT_TRUE(state.SetManoeuvreSpec("turn:35"));
-  const double td_self = state.Current().characteristics["tactical_diameter_m"].AsNumber();
+  const double td_self = state.Current().characteristics.turning->tactical_diameter.value();
   ASSERT_TRUE(state.Current().valid) << state.Current().error;
   EXPECT_NEAR(td_self / 7.0, 3.118, 0.01);
   ASSERT_TRUE(state.SetRevolutions(14.0));
   ASSERT_TRUE(state.Current().valid) << state.Current().error;
-  EXPECT_NE(state.Current().characteristics["tactical_diameter_m"].AsNumber(), td_self);
+  EXPECT_NE(state.Current().characteristics.turning->tactical_diameter.value(), td_self);
   EXPECT_FALSE(state.SetRevolutions(-1.0));
   EXPECT_TRUE(state.SetWind(3.0, 90.0));
   EXPECT_TRUE(state.Current().valid) << state.Current().error;

@@ -62,11 +62,13 @@ double ReleaseTime(const Trajectory& run, const ManoeuvreSpec& spec) {
 }
 
 // The steady yaw rate at the end of each spiral step (the r-delta curve of the direct spiral) and its loop.
-Json SpiralCharacteristicsOf(const Trajectory& run, const ManoeuvreSpec& spec, double length, double approach_speed,
-                             std::string* text) {
+SpiralCharacteristics SpiralCharacteristicsOf(const Trajectory& run, const ManoeuvreSpec& spec, double length,
+                                              double approach_speed, std::string* text) {
   // Steady yaw rate at the end of each rudder step (the r-delta curve of the direct spiral).
   if (!run.Has(Channel::kR)) throw InputError("spiral: the record has no yaw rate channel");
-  Json steps = Json::Array();
+  SpiralCharacteristics result;
+  result.hold_s = spec.spiral_hold_s;
+  std::vector<SpiralStep>& steps = result.steps;
   *text += "  step  rudder_deg   r_degps   r'\n";
   for (std::size_t k = 0; k < spec.spiral_steps_deg.size(); ++k) {
     const double t_end = (static_cast<double>(k) + 1.0) * spec.spiral_hold_s - 1e-6;
@@ -75,10 +77,7 @@ Json SpiralCharacteristicsOf(const Trajectory& run, const ManoeuvreSpec& spec, d
     const double u = run.Has(Channel::kU) ? InterpolateLinear(run.t, run[Channel::kU], t_end) : approach_speed;
     const double v = run.Has(Channel::kV) ? InterpolateLinear(run.t, run[Channel::kV], t_end) : 0.0;
     const double r_prime = r * length / std::hypot(u, v);
-    steps.Push(Json::Object()
-                   .Set("rudder_deg", spec.spiral_steps_deg[k])
-                   .Set("r_degps", RadToDeg(r))
-                   .Set("r_prime", r_prime));
+    steps.push_back({spec.spiral_steps_deg[k], RadToDeg(r), r_prime});
     char buf[120];
     std::snprintf(buf, sizeof(buf), "  %4zu  %10.2f  %8.4f  %8.4f\n", k + 1, spec.spiral_steps_deg[k], RadToDeg(r),
                   r_prime);
@@ -88,36 +87,36 @@ Json SpiralCharacteristicsOf(const Trajectory& run, const ManoeuvreSpec& spec, d
   // angle. A course-unstable ship turns the other way on the return leg near midship: the loop's
   // width is the range of rudder angles where the legs' yaw rates differ in sign, its height the
   // largest difference of r' between the legs.
-  Json result = Json::Object().Set("hold_s", spec.spiral_hold_s).Set("steps", steps);
   const std::size_t n = steps.size();
   const std::size_t half = (spec.spiral_steps_deg.size() + 1) / 2;  // first leg: +MAX ... -MAX
   if (n == spec.spiral_steps_deg.size()) {
     double width_lo = 1e9, width_hi = -1e9, height = 0.0;
     for (std::size_t i = 0; i < half; ++i) {
       for (std::size_t j = half; j < n; ++j) {
-        if (steps[i]["rudder_deg"].AsNumber() != steps[j]["rudder_deg"].AsNumber()) continue;
-        const double a = steps[i]["r_prime"].AsNumber(), b = steps[j]["r_prime"].AsNumber();
+        if (steps[i].rudder_deg != steps[j].rudder_deg) continue;
+        const double a = steps[i].r_prime, b = steps[j].r_prime;
         height = std::max(height, std::abs(a - b));
         if (a * b < 0) {
-          width_lo = std::min(width_lo, steps[i]["rudder_deg"].AsNumber());
-          width_hi = std::max(width_hi, steps[i]["rudder_deg"].AsNumber());
+          width_lo = std::min(width_lo, steps[i].rudder_deg);
+          width_hi = std::max(width_hi, steps[i].rudder_deg);
         }
       }
     }
     const double width = width_hi >= width_lo ? width_hi - width_lo : 0.0;
-    result.Set("loop_width_deg", width).Set("loop_height_r_prime", height);
+    result.complete = true;
+    result.loop_width_deg = width;
+    result.loop_height_r_prime = height;
     char buf[160];
     std::snprintf(buf, sizeof(buf), "  hysteresis loop: width %.2f deg, height %.4f in r' (%s)\n", width, height,
                   width > 0 ? "course-unstable" : "no loop: course-stable");
     *text += buf;
-  } else {
-    result.Set("note", "the record ends before the spiral is complete: no hysteresis loop");
   }
   return result;
 }
 
 // A stopping manoeuvre's characteristics and its text block.
-Json StoppingCharacteristicsOf(const Trajectory& run, double length, double approach_speed, std::string* text) {
+StoppingCharacteristics StoppingCharacteristicsOf(const Trajectory& run, double length, double approach_speed,
+                                                  std::string* text) {
   StoppingInput in;
   in.order_time = ResolveExecuteTime(run, std::nullopt, "stopping");
   in.length = length;
@@ -129,14 +128,15 @@ Json StoppingCharacteristicsOf(const Trajectory& run, double length, double appr
            Line("track reach", c.track_reach, "m", 1.0, L) +
            Line("lateral deviation", c.lateral_deviation, "m", 1.0, L) + Criteria(c.imo);
   for (const auto& n : c.notes) *text += "  note: " + n + "\n";
-  return StoppingToJson(c);
+  return c;
 }
 
 }  // namespace
 
-Json ComputeCharacteristics(const Trajectory& run, const ManoeuvreSpec& spec, double length, double approach_speed,
-                        std::string* text) {
+ManoeuvreCharacteristics ComputeCharacteristics(const Trajectory& run, const ManoeuvreSpec& spec, double length,
+                                                double approach_speed, std::string* text) {
   text->clear();
+  ManoeuvreCharacteristics out;
   switch (spec.type) {
     case ManoeuvreType::kTurn: {
       TurningInput in;
@@ -155,7 +155,8 @@ Json ComputeCharacteristics(const Trajectory& run, const ManoeuvreSpec& spec, do
                Line("max advance", c.max_advance, "m", 1.0, L) + Line("max transfer", c.max_transfer, "m", 1.0, L) +
                Criteria(c.imo);
       for (const auto& n : c.notes) *text += "  note: " + n + "\n";
-      return TurningToJson(c);
+      out.turning = std::move(c);
+      return out;
     }
     case ManoeuvreType::kZigzag: {
       ZigzagInput in;
@@ -178,7 +179,8 @@ Json ComputeCharacteristics(const Trajectory& run, const ManoeuvreSpec& spec, do
                Line("initial turning distance", c.initial_turning_distance, "m", 1.0, std::optional<double>(length)) +
                Criteria(c.imo);
       for (const auto& n : c.notes) *text += "  note: " + n + "\n";
-      return ZigzagToJson(c);
+      out.zigzag = std::move(c);
+      return out;
     }
     case ManoeuvreType::kPullout: {
       PullOutInput in;
@@ -190,21 +192,26 @@ Json ComputeCharacteristics(const Trajectory& run, const ManoeuvreSpec& spec, do
                Line("residual yaw rate", c.residual_yaw_rate, "deg/s", kRadToDeg) +
                Line("decay time constant", c.time_constant, "s");
       for (const auto& n : c.notes) *text += "  note: " + n + "\n";
-      return PullOutToJson(c);
+      out.pull_out = std::move(c);
+      return out;
     }
     case ManoeuvreType::kSpiral:
-      return SpiralCharacteristicsOf(run, spec, length, approach_speed, text);
+      out.spiral = SpiralCharacteristicsOf(run, spec, length, approach_speed, text);
+      return out;
     case ManoeuvreType::kStop:
-      return StoppingCharacteristicsOf(run, length, approach_speed, text);
+      out.stopping = StoppingCharacteristicsOf(run, length, approach_speed, text);
+      return out;
     case ManoeuvreType::kRudderTable: {
-      Json j = Json::Object();
-      j.Set("duration_s", run.t.back() - run.t.front());
-      if (run.Has(Channel::kPsi)) j.Set("final_heading_change_deg", RadToDeg(run[Channel::kPsi].back() - run[Channel::kPsi].front()));
+      RudderTableCharacteristics table;
+      table.duration = run.t.back() - run.t.front();
+      if (run.Has(Channel::kPsi)) table.final_heading_change = run[Channel::kPsi].back() - run[Channel::kPsi].front();
       *text += "  rudder table: no standard characteristics; see the run CSV\n";
-      return j;
+      out.rudder_table = table;
+      return out;
     }
   }
-  return Json::Object();
+  out.rudder_table = RudderTableCharacteristics();
+  return out;
 }
 
 bool IsValidForCharacteristics(const SimulationConfig& simulation, std::string* why) {
@@ -218,21 +225,6 @@ bool IsValidForCharacteristics(const SimulationConfig& simulation, std::string* 
     return false;
   }
   return true;
-}
-
-std::map<std::string, double> NumericMetrics(const Json& characteristics) {
-  std::map<std::string, double> out;
-  for (const auto& [key, value] : characteristics.members()) {
-    if (value.type() == Json::Type::kNumber) {
-      out[key] = value.AsNumber();
-    } else if (value.type() == Json::Type::kArray) {
-      // Arrays of numbers (overshoots_deg, execute_times_s): one metric per entry, key_1, key_2, ...
-      for (std::size_t i = 0; i < value.size(); ++i) {
-        if (value[i].type() == Json::Type::kNumber) out[key + "_" + std::to_string(i + 1)] = value[i].AsNumber();
-      }
-    }
-  }
-  return out;
 }
 
 }  // namespace shipfit

@@ -4,14 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <set>
 
 #include "parallel_for.h"
 #include "shipfit/analysis/manoeuvre_characteristics.h"
-#include "shipfit/characteristics/pullout.h"
-#include "shipfit/characteristics/stopping.h"
-#include "shipfit/characteristics/turning.h"
-#include "shipfit/characteristics/zigzag.h"
 #include "shipfit/core/enum_table.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
@@ -38,65 +33,13 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// "key_N" -> "key" when N is a positive integer, else "".
-std::string ArrayPrefix(const std::string& name) {
-  const std::size_t underscore = name.rfind('_');
-  if (underscore == std::string::npos || underscore + 1 >= name.size()) return "";
-  for (std::size_t i = underscore + 1; i < name.size(); ++i) {
-    if (name[i] < '0' || name[i] > '9') return "";
-  }
-  if (name[underscore + 1] == '0') return "";
-  return name.substr(0, underscore);
-}
-
-// NumericMetrics() keys of a characteristics JSON in its own order (arrays flattened key_1, ...).
-std::vector<std::string> OrderedNumericKeys(const Json& characteristics) {
-  std::vector<std::string> out;
-  for (const auto& [key, value] : characteristics.members()) {
-    if (value.type() == Json::Type::kNumber) {
-      out.push_back(key);
-    } else if (value.type() == Json::Type::kArray) {
-      for (std::size_t i = 0; i < value.size(); ++i) {
-        if (value[i].type() == Json::Type::kNumber) out.push_back(key + "_" + std::to_string(i + 1));
-      }
-    }
-  }
-  return out;
-}
-
-// The JSON keys each kind of manoeuvre can report (scalar keys and array keys), from the
-// characteristics module's own encoders of an empty result, so this stays in step with them.
-struct KnownKeys {
-  std::string manoeuvre;  // for messages
-  std::set<std::string> keys;
-};
-
-const std::vector<KnownKeys>& AllKnownKeys() {
-  static const std::vector<KnownKeys> known = [] {
-    std::vector<KnownKeys> out;
-    auto add = [&out](const std::string& what, const Json& j) {
-      KnownKeys k;
-      k.manoeuvre = what;
-      for (const auto& member : j.members()) k.keys.insert(member.first);
-      out.push_back(k);
-    };
-    add("turning circles", TurningToJson(TurningCharacteristics()));
-    add("zigzags", ZigzagToJson(ZigzagCharacteristics()));
-    add("pull-outs", PullOutToJson(PullOutCharacteristics()));
-    add("stopping manoeuvres", StoppingToJson(StoppingCharacteristics()));
-    add("spirals", Json::Object().Set("hold_s", 0.0).Set("steps", Json::Array()));
-    add("rudder tables", Json::Object().Set("duration_s", 0.0).Set("final_heading_change_deg", 0.0));
-    return out;
-  }();
-  return known;
-}
-
-// The kinds of manoeuvre that report `name` ("" when none does).
+// The kinds of manoeuvre whose metric table has `name` ("" when none does).
 std::string ManoeuvresReporting(const std::string& name) {
-  const std::string prefix = ArrayPrefix(name);
   std::vector<std::string> kinds;
-  for (const KnownKeys& k : AllKnownKeys()) {
-    if (k.keys.count(name) > 0 || (!prefix.empty() && k.keys.count(prefix) > 0)) kinds.push_back(k.manoeuvre);
+  for (CharacteristicsKind kind : {CharacteristicsKind::kTurning, CharacteristicsKind::kZigzag,
+                                   CharacteristicsKind::kPullOut, CharacteristicsKind::kStopping,
+                                   CharacteristicsKind::kSpiral, CharacteristicsKind::kRudderTable}) {
+    if (KindDefinesMetric(kind, name)) kinds.push_back(KindPluralName(kind));
   }
   return kinds.empty() ? "" : JoinNames(kinds);
 }
@@ -131,17 +74,17 @@ bool IsCharacteristicMetric(const std::string& name) {
   return !EndsWith(name, "_L");
 }
 
-std::vector<std::string> CharacteristicMetricNames(const Json& characteristics) {
+std::vector<std::string> CharacteristicMetricNames(const ManoeuvreCharacteristics& characteristics) {
   std::vector<std::string> out;
-  for (const std::string& key : OrderedNumericKeys(characteristics)) {
+  for (const std::string& key : ReportedMetricNames(characteristics)) {
     if (IsCharacteristicMetric(key)) out.push_back(key);
   }
   return out;
 }
 
-std::vector<std::string> SelectMetrics(const Json& base_json, const ManoeuvreSpec& spec,
+std::vector<std::string> SelectMetrics(const ManoeuvreCharacteristics& base, const ManoeuvreSpec& spec,
                                        const std::vector<std::string>& requested) {
-  const std::vector<std::string> available = CharacteristicMetricNames(base_json);
+  const std::vector<std::string> available = CharacteristicMetricNames(base);
   if (requested.empty()) {
     if (available.empty()) {
       throw InputError("manoeuvre '" + spec.text + "' (" + spec.Describe() +
@@ -149,7 +92,7 @@ std::vector<std::string> SelectMetrics(const Json& base_json, const ManoeuvreSpe
     }
     return available;
   }
-  const std::vector<std::string> reported = OrderedNumericKeys(base_json);
+  const std::vector<std::string> reported = ReportedMetricNames(base);
   const std::string listing = available.empty() ? "none" : JoinComma(available);
   std::vector<std::string> out;
   for (const std::string& name : requested) {
@@ -161,8 +104,7 @@ std::vector<std::string> SelectMetrics(const Json& base_json, const ManoeuvreSpe
       continue;
     }
     const std::string kinds = ManoeuvresReporting(name);
-    const std::string prefix = ArrayPrefix(name);
-    const bool this_kind = base_json.Has(name) || (!prefix.empty() && base_json.Has(prefix));
+    const bool this_kind = !base.empty() && KindDefinesMetric(base.kind(), name);
     if (kinds.empty()) {
       throw InputError("unknown metric '" + name + "' (characteristics of " + spec.text + ": " + listing + ")");
     }
@@ -177,7 +119,8 @@ std::vector<std::string> SelectMetrics(const Json& base_json, const ManoeuvreSpe
 }
 
 bool SimulateCharacteristics(const Model& model, const ManoeuvreSpec& spec, const SimulationConfig& config,
-                             const std::vector<double>& parameters, Trajectory* run, Json* characteristics,
+                             const std::vector<double>& parameters, Trajectory* run,
+                             ManoeuvreCharacteristics* characteristics,
                              std::string* why) {
   SHIPFIT_CHECK(run != nullptr && why != nullptr);
   SHIPFIT_CHECK(static_cast<int>(parameters.size()) == model.NumParameters());
@@ -198,8 +141,8 @@ bool SimulateCharacteristics(const Model& model, const ManoeuvreSpec& spec, cons
   const double u0 = config.approach_speed > 0 ? config.approach_speed : model.design_speed();
   try {
     std::string text;
-    Json j = ComputeCharacteristics(*run, spec, model.length(), u0, &text);
-    if (characteristics != nullptr) *characteristics = std::move(j);
+    ManoeuvreCharacteristics c = ComputeCharacteristics(*run, spec, model.length(), u0, &text);
+    if (characteristics != nullptr) *characteristics = std::move(c);
   } catch (const InputError& e) {
     *why = std::string("characteristics: ") + e.what();
     return false;
@@ -211,7 +154,7 @@ bool SimulateMetrics(const Model& model, const ManoeuvreSpec& spec, const Simula
                      const std::vector<double>& parameters, const std::vector<std::string>& metrics, Trajectory* run,
                      std::vector<double>* values, std::string* why) {
   SHIPFIT_CHECK(values != nullptr);
-  Json characteristics;
+  ManoeuvreCharacteristics characteristics;
   if (!SimulateCharacteristics(model, spec, config, parameters, run, &characteristics, why)) return false;
   const std::map<std::string, double> all = NumericMetrics(characteristics);
   values->assign(metrics.size(), 0.0);
@@ -287,9 +230,9 @@ std::vector<int> SensitivityIndices(const Model& model, const std::vector<std::s
 }
 
 // The base values of the selected metrics; they must be finite since every entry is relative to them.
-std::vector<double> BaseMetricValues(const Json& base_json, const std::vector<std::string>& metrics,
+std::vector<double> BaseMetricValues(const ManoeuvreCharacteristics& base, const std::vector<std::string>& metrics,
                                      const ManoeuvreSpec& spec) {
-  const std::map<std::string, double> base_all = NumericMetrics(base_json);
+  const std::map<std::string, double> base_all = NumericMetrics(base);
   std::vector<double> base_values;
   for (const std::string& name : metrics) {
     const double value = base_all.at(name);  // present: SelectMetrics checked it
@@ -423,12 +366,12 @@ void ComputeSensitivity(const Model& model, const ManoeuvreSpec& spec, const Sen
   // Base run: defines the metrics and their base values.
   const std::vector<double>& base = model.parameters();
   Trajectory run;
-  Json base_json;
-  if (!SimulateCharacteristics(model, spec, options.simulation, base, &run, &base_json, &why)) {
+  ManoeuvreCharacteristics base_c;
+  if (!SimulateCharacteristics(model, spec, options.simulation, base, &run, &base_c, &why)) {
     throw InputError("the base run of " + spec.text + " failed: " + why);
   }
-  const std::vector<std::string> metrics = SelectMetrics(base_json, spec, options.metrics);
-  const std::vector<double> base_values = BaseMetricValues(base_json, metrics, spec);
+  const std::vector<std::string> metrics = SelectMetrics(base_c, spec, options.metrics);
+  const std::vector<double> base_values = BaseMetricValues(base_c, metrics, spec);
 
   const int n = static_cast<int>(indices.size());
   const double f = options.tornado_fraction;
@@ -442,7 +385,7 @@ void ComputeSensitivity(const Model& model, const ManoeuvreSpec& spec, const Sen
   SensitivitySummary out;
   out.metrics = metrics;
   out.base_values = base_values;
-  out.base_characteristics = base_json;
+  out.base_characteristics = base_c;
   out.relative_step = options.relative_step;
   out.tornado_fraction = f;
   out.simulations = 1;

@@ -406,12 +406,12 @@ void PropagateUncertainty(const Model& model, const ManoeuvreSpec& spec,
     nominal[static_cast<std::size_t>(distribution.indices[i])] = distribution.mean(static_cast<Eigen::Index>(i));
   }
   Trajectory run;
-  Json nominal_json;
-  if (!SimulateCharacteristics(model, spec, options.simulation, nominal, &run, &nominal_json, &why)) {
+  ManoeuvreCharacteristics nominal_c;
+  if (!SimulateCharacteristics(model, spec, options.simulation, nominal, &run, &nominal_c, &why)) {
     throw InputError("the nominal run of " + spec.text + " (coefficients at their mean) failed: " + why);
   }
-  const std::vector<std::string> metrics = SelectMetrics(nominal_json, spec, options.metrics);
-  const std::map<std::string, double> nominal_values = NumericMetrics(nominal_json);
+  const std::vector<std::string> metrics = SelectMetrics(nominal_c, spec, options.metrics);
+  const std::map<std::string, double> nominal_values = NumericMetrics(nominal_c);
 
   UncertaintySummary out;
   out.source = distribution.source;

@@ -101,7 +101,7 @@ CriterionCheck CheckImoFirstOvershoot20(const std::optional<double>& overshoot_d
                      "20/20 zigzag first overshoot <= 25 deg (MSC.137(76) 5.3)");
 }
 
-Json CriterionToJson(const CriterionCheck& check) {
+Json ToJson(const CriterionCheck& check) {
   Json j = Json::Object();
   j.Set("value", check.evaluated ? Json(check.value) : Json());
   j.Set("limit", check.limit);
@@ -113,9 +113,9 @@ Json CriterionToJson(const CriterionCheck& check) {
   return j;
 }
 
-Json CriteriaToJson(const std::vector<CriterionCheck>& checks) {
+Json ToJson(const std::vector<CriterionCheck>& checks) {
   Json j = Json::Object();
-  for (const CriterionCheck& check : checks) j.Set(check.key, CriterionToJson(check));
+  for (const CriterionCheck& check : checks) j.Set(check.key, ToJson(check));
   return j;
 }
 

@@ -143,7 +143,7 @@ void ComputePullOut(const Trajectory& trajectory, const PullOutInput& input, con
   *result = std::move(out);
 }
 
-Json PullOutToJson(const PullOutCharacteristics& r) {
+Json ToJson(const PullOutCharacteristics& r) {
   using internal::NumberOrNull;
   Json j = Json::Object();
   j.Set("manoeuvre", "pull_out");
@@ -157,7 +157,7 @@ Json PullOutToJson(const PullOutCharacteristics& r) {
   j.Set("fit_points", r.fit_points);
   j.Set("fit_r_squared", NumberOrNull(r.fit_r_squared));
   j.Set("yaw_rate_from_heading", r.yaw_rate_from_heading);
-  j.Set("notes", internal::StringsToJson(r.notes));
+  j.Set("notes", internal::ToJson(r.notes));
   return j;
 }
 

@@ -31,7 +31,7 @@ inline Json RatioOrNull(const std::optional<double>& value, double divisor) {
   return value ? Json(*value / divisor) : Json();
 }
 
-inline Json StringsToJson(const std::vector<std::string>& strings) {
+inline Json ToJson(const std::vector<std::string>& strings) {
   Json j = Json::Array();
   for (const std::string& s : strings) j.Push(s);
   return j;

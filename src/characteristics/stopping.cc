@@ -118,7 +118,7 @@ void ComputeStopping(const Trajectory& trajectory, const StoppingInput& input, S
   *result = out;
 }
 
-Json StoppingToJson(const StoppingCharacteristics& r) {
+Json ToJson(const StoppingCharacteristics& r) {
   using internal::NumberOrNull;
   using internal::RatioOrNull;
   const double l = r.length;
@@ -140,8 +140,8 @@ Json StoppingToJson(const StoppingCharacteristics& r) {
   j.Set("stop_criterion", r.stop_criterion);
   const bool evaluated = !r.imo.empty() && r.imo.front().evaluated;
   j.Set("imo_stopping_pass", evaluated ? Json(r.imo.front().pass) : Json());
-  j.Set("imo", CriteriaToJson(r.imo));
-  j.Set("notes", internal::StringsToJson(r.notes));
+  j.Set("imo", ToJson(r.imo));
+  j.Set("notes", internal::ToJson(r.notes));
   return j;
 }
 

@@ -333,7 +333,7 @@ void ComputeTurning(const Trajectory& trajectory, const TurningInput& input, con
   *result = std::move(out);
 }
 
-Json TurningToJson(const TurningCharacteristics& r) {
+Json ToJson(const TurningCharacteristics& r) {
   using internal::NumberOrNull;
   using internal::RatioOrNull;
   const double l = r.length;
@@ -378,8 +378,8 @@ Json TurningToJson(const TurningCharacteristics& r) {
                                  : Json());
   j.Set("steady_window_fallback", r.steady_window_fallback);
   j.Set("rudder_side_checked", r.rudder_side_checked);
-  j.Set("imo", CriteriaToJson(r.imo));
-  j.Set("notes", internal::StringsToJson(r.notes));
+  j.Set("imo", ToJson(r.imo));
+  j.Set("notes", internal::ToJson(r.notes));
   return j;
 }
 

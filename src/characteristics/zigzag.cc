@@ -147,7 +147,7 @@ void ComputeZigzag(const Trajectory& trajectory, const ZigzagInput& input, const
   *result = std::move(out);
 }
 
-Json ZigzagToJson(const ZigzagCharacteristics& r) {
+Json ToJson(const ZigzagCharacteristics& r) {
   using internal::NumberOrNull;
   std::vector<double> overshoots_deg;
   for (double a : r.overshoots) overshoots_deg.push_back(RadToDeg(a));
@@ -175,8 +175,8 @@ Json ZigzagToJson(const ZigzagCharacteristics& r) {
   j.Set("initial_turning_advance_m", NumberOrNull(r.initial_turning_advance));
   j.Set("initial_turning_heading_time_s", NumberOrNull(r.initial_turning_heading_time));
   j.Set("rudder_side_checked", r.rudder_side_checked);
-  j.Set("imo", CriteriaToJson(r.imo));
-  j.Set("notes", internal::StringsToJson(r.notes));
+  j.Set("imo", ToJson(r.imo));
+  j.Set("notes", internal::ToJson(r.notes));
   return j;
 }
 

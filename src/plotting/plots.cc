@@ -23,13 +23,28 @@ double Num(const Json* j, const std::string& key) {
   return v.type() == Json::Type::kNumber ? v.AsNumber() : kNaN;
 }
 
-std::vector<double> NumArray(const Json* j, const std::string& key) {
-  std::vector<double> out;
-  if (j == nullptr) return out;
-  const Json& v = (*j)[key];
-  if (v.type() != Json::Type::kArray) return out;
-  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(v[i].type() == Json::Type::kNumber ? v[i].AsNumber() : kNaN);
-  return out;
+// A metric of the characteristics (the metric table's name), NaN when absent or not reached.
+double Metric(const ManoeuvreCharacteristics* c, const char* name) {
+  if (c == nullptr) return kNaN;
+  const std::optional<double> v = FindMetric(*c, name);
+  return v ? *v : kNaN;
+}
+
+// A list metric of the characteristics (overshoots_deg), empty when absent.
+std::vector<double> MetricList(const ManoeuvreCharacteristics* c, const char* name) {
+  if (c == nullptr || c->empty()) return {};
+  for (const MetricDefinition& row : MetricTable(c->kind())) {
+    if (row.values != nullptr && std::string(row.name) == name) return row.values(*c).value_or(std::vector<double>());
+  }
+  return {};
+}
+
+// The turn side of a turning circle or zigzag: -1 port, else +1.
+int Side(const ManoeuvreCharacteristics* c) {
+  if (c == nullptr) return 1;
+  if (c->turning) return c->turning->frame.side > 0 ? 1 : -1;
+  if (c->zigzag) return c->zigzag->frame.side > 0 ? 1 : -1;
+  return 1;
 }
 
 const ExtraColumn* Extra(const Trajectory& t, const std::string& name) {
@@ -375,15 +390,15 @@ void AddTurnDimensions(const TurnFrame& f, const TurnMarks& k, Axes* ax) {
 }
 
 // Events and dimension lines of the reference run, from its characteristics c.
-void AddTurnAnnotations(const Trajectory& ref, const Json* c, const TrajectoryPlotOptions& o, double t_exec,
+void AddTurnAnnotations(const Trajectory& ref, const ManoeuvreCharacteristics* c, const TrajectoryPlotOptions& o, double t_exec,
                         double length, Axes* ax) {
   TurnMarks k;
   k.t_exec = t_exec, k.length = length;
-  k.advance = Num(c, "advance_m"), k.transfer = Num(c, "transfer_m"), k.tactical = Num(c, "tactical_diameter_m");
-  k.t90 = Num(c, "t90_s"), k.t180 = Num(c, "t180_s");
-  k.s = (*c)["side"].type() == Json::Type::kString && (*c)["side"].AsString() == "port" ? -1 : 1;
-  const double psi0 = std::isfinite(Num(c, "psi0_deg"))
-                          ? DegToRad(Num(c, "psi0_deg"))
+  k.advance = Metric(c, "advance_m"), k.transfer = Metric(c, "transfer_m"), k.tactical = Metric(c, "tactical_diameter_m");
+  k.t90 = Metric(c, "t90_s"), k.t180 = Metric(c, "t180_s");
+  k.s = Side(c);
+  const double psi0 = std::isfinite(Metric(c, "psi0_deg"))
+                          ? DegToRad(Metric(c, "psi0_deg"))
                           : (ref.Has(Channel::kPsi) ? At(ref.t, ref[Channel::kPsi], t_exec) : 0.0);
   const double xe = At(ref.t, ref[Channel::kX], t_exec), ye = At(ref.t, ref[Channel::kY], t_exec);
   const TurnFrame f{ref, xe, ye, std::cos(psi0), std::sin(psi0)};
@@ -401,11 +416,11 @@ void AddTurnAnnotations(const Trajectory& ref, const Json* c, const TrajectoryPl
 
   LineStyle muted{palette::kMuted, 1.0, "6 4"};
   const double xi_start = std::min(0.0, f.XiOf(ref.t.front()));
-  const double max_adv = std::isfinite(Num(c, "max_advance_m")) ? Num(c, "max_advance_m") : k.advance;
+  const double max_adv = std::isfinite(Metric(c, "max_advance_m")) ? Metric(c, "max_advance_m") : k.advance;
   k.xi_end = 1.08 * std::max({std::isfinite(max_adv) ? max_adv : 0.0, k.scale * 0.5});
   ax->AddLine({f.E(xi_start, 0), f.E(k.xi_end, 0)}, {f.N(xi_start, 0), f.N(k.xi_end, 0)}, muted, "approach course",
               "approach-course");
-  if (o.imo_limits && length > 0 && (*c).Has("imo")) AddImoLimits(f, k, ax);
+  if (o.imo_limits && length > 0 && c->has_imo()) AddImoLimits(f, k, ax);
   AddTurnEvents(f, k, ce, cn, ax);
   AddTurnDimensions(f, k, ax);
 }
@@ -423,8 +438,8 @@ Figure TrajectoryPlot(const std::vector<TrackSeries>& series, const TrajectoryPl
   ax.legend = LegendPosition::kAbove;
   if (series.empty() || series[0].data == nullptr) return fig;
   const Trajectory& ref = *series[0].data;
-  const Json* c = o.characteristics;
-  const double t_exec = std::isfinite(Num(c, "execute_time_s")) ? Num(c, "execute_time_s") : ref.t.front();
+  const ManoeuvreCharacteristics* c = o.characteristics;
+  const double t_exec = std::isfinite(Metric(c, "execute_time_s")) ? Metric(c, "execute_time_s") : ref.t.front();
   const double length = o.ship.length;
   const double beam = o.ship.beam > 0 ? o.ship.beam : length / kAssumedLengthBeamRatio;
   std::vector<std::string> caption = {"Equal scales (1 m east = 1 m north)."};
@@ -477,8 +492,8 @@ Figure HistoryPlot(const std::vector<TrackSeries>& series, const HistoryPlotOpti
 
   std::vector<double> executes;
   if (o.characteristics != nullptr) {
-    const double te = Num(o.characteristics, "execute_time_s");
-    const std::vector<double> rel = NumArray(o.characteristics, "execute_times_s");
+    const double te = Metric(o.characteristics, "execute_time_s");
+    const std::vector<double> rel = MetricList(o.characteristics, "execute_times_s");
     if (!rel.empty()) {
       for (double r : rel) {
         if (std::isfinite(r)) executes.push_back((std::isfinite(te) ? te : 0.0) + r);
@@ -551,11 +566,11 @@ Figure ZigzagPlot(const std::vector<TrackSeries>& series, const ZigzagPlotOption
   ax.y_padding = 0.14;
   ax.legend = LegendPosition::kAbove;
   if (series.empty() || series[0].data == nullptr) return fig;
-  const Json* c = o.characteristics;
+  const ManoeuvreCharacteristics* c = o.characteristics;
   const Trajectory& ref = *series[0].data;
-  const double t_exec = std::isfinite(Num(c, "execute_time_s")) ? Num(c, "execute_time_s") : ref.t.front();
-  const double check = Num(c, "check_heading_deg");
-  const int side = c != nullptr && (*c)["side"].type() == Json::Type::kString && (*c)["side"].AsString() == "port" ? -1 : 1;
+  const double t_exec = std::isfinite(Metric(c, "execute_time_s")) ? Metric(c, "execute_time_s") : ref.t.front();
+  const double check = Metric(c, "check_heading_deg");
+  const int side = Side(c);
 
   ax.AddHLine(0.0, LineStyle{palette::kAxis, 0.8}, "", "zero");
 
@@ -565,7 +580,7 @@ Figure ZigzagPlot(const std::vector<TrackSeries>& series, const ZigzagPlotOption
     if (d == nullptr || !d->Has(Channel::kPsi)) continue;
     const char* colour = Colour(series[i], static_cast<int>(i));
     double psi0 = At(d->t, (*d)[Channel::kPsi], t_exec);
-    if (i == 0 && std::isfinite(Num(c, "psi0_deg"))) psi0 = DegToRad(Num(c, "psi0_deg"));
+    if (i == 0 && std::isfinite(Metric(c, "psi0_deg"))) psi0 = DegToRad(Metric(c, "psi0_deg"));
     if (!std::isfinite(psi0)) psi0 = (*d)[Channel::kPsi].front();
     std::vector<double> change;
     for (double p : (*d)[Channel::kPsi]) change.push_back(RadToDeg(p - psi0));
@@ -588,7 +603,7 @@ Figure ZigzagPlot(const std::vector<TrackSeries>& series, const ZigzagPlotOption
   }
 
   // Executes and overshoots of the reference.
-  const std::vector<double> executes = NumArray(c, "execute_times_s");
+  const std::vector<double> executes = MetricList(c, "execute_times_s");
   LineStyle ev{palette::kBlack, 0.0};
   ev.marker = Marker::kTriangle, ev.marker_size = 8;
   std::vector<double> ex, ey;
@@ -598,7 +613,7 @@ Figure ZigzagPlot(const std::vector<TrackSeries>& series, const ZigzagPlotOption
     ey.push_back(At(ref.t, ref_change, t_exec + r));
   }
   if (!ex.empty()) ax.AddLine(ex, ey, ev, "rudder execute", "event execute");
-  const std::vector<double> os = NumArray(c, "overshoots_deg"), ot = NumArray(c, "overshoot_times_s");
+  const std::vector<double> os = MetricList(c, "overshoots_deg"), ot = MetricList(c, "overshoot_times_s");
   for (std::size_t k = 0; k < os.size() && k < ot.size(); ++k) {
     if (!std::isfinite(os[k]) || !std::isfinite(ot[k])) continue;
     const double t = t_exec + ot[k];

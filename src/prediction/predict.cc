@@ -93,8 +93,9 @@ double HeadingAt(const Trajectory& trial, double t) {
 
 // Characteristics of a record measured from `t_exec` (the record is shifted so that the execute is
 // t = 0, the characteristics' own convention), or null with a note.
-Json CharacteristicsFrom(const Trajectory& record, const ManoeuvreSpec& spec, double t_exec, double length,
-                         double speed, const std::string& what, std::vector<std::string>* notes) {
+ManoeuvreCharacteristics CharacteristicsFrom(const Trajectory& record, const ManoeuvreSpec& spec, double t_exec,
+                                             double length, double speed, const std::string& what,
+                                             std::vector<std::string>* notes) {
   Trajectory shifted = record;
   for (double& t : shifted.t) t -= t_exec;
   shifted.execute_time = 0.0;
@@ -113,37 +114,41 @@ Json CharacteristicsFrom(const Trajectory& record, const ManoeuvreSpec& spec, do
     return ComputeCharacteristics(shifted, spec, length, speed, &text);
   } catch (const InputError& e) {
     notes->push_back(what + " characteristics not available: " + e.what());
-    return Json();
+    return ManoeuvreCharacteristics();
   }
 }
 
-// 100 (predicted - measured) / |measured| for every numeric key (and numeric list) in both.
-Json ErrorsPercent(const Json& measured, const Json& predicted) {
-  Json out = Json::Object();
-  if (measured.type() != Json::Type::kObject || predicted.type() != Json::Type::kObject) return Json();
-  auto error = [](const Json& m, const Json& p) -> Json {
-    if (m.type() != Json::Type::kNumber || p.type() != Json::Type::kNumber) return Json();
-    const double mv = m.AsNumber(), pv = p.AsNumber();
-    if (!std::isfinite(mv) || !std::isfinite(pv) || mv == 0.0) return Json();
-    return Json(100.0 * (pv - mv) / std::abs(mv));
+// 100 (predicted - measured) / |measured| for every metric (and list of metrics) both reach.
+std::optional<std::vector<CharacteristicError>> ErrorsPercent(const ManoeuvreCharacteristics& measured,
+                                                              const ManoeuvreCharacteristics& predicted) {
+  if (measured.empty() || predicted.empty() || measured.kind() != predicted.kind()) return std::nullopt;
+  auto error = [](double mv, double pv) -> std::optional<double> {
+    if (!std::isfinite(mv) || !std::isfinite(pv) || mv == 0.0) return std::nullopt;
+    return 100.0 * (pv - mv) / std::abs(mv);
   };
   // Settings of the characteristics rather than results: the same on both sides by construction.
-  static const char* const kSettings[] = {"side", "rudder_deg", "check_heading_deg", "length_m", "approach_speed_mps",
+  static const char* const kSettings[] = {"rudder_deg", "check_heading_deg", "length_m", "approach_speed_mps",
                                           "execute_time_s", "psi0_deg", "approach_window_s"};
-  for (const auto& [key, m] : measured.members()) {
-    if (!predicted.Has(key)) continue;
-    if (std::find(std::begin(kSettings), std::end(kSettings), key) != std::end(kSettings)) continue;
-    const Json& p = predicted[key];
-    if (m.type() == Json::Type::kNumber && p.type() == Json::Type::kNumber) {
-      out.Set(key, error(m, p));
-    } else if (m.type() == Json::Type::kArray && p.type() == Json::Type::kArray) {
-      bool numeric = true;
-      for (std::size_t i = 0; i < m.size(); ++i) numeric = numeric && m[i].type() == Json::Type::kNumber;
-      if (!numeric || m.size() == 0) continue;
-      Json list = Json::Array();
-      for (std::size_t i = 0; i < std::min(m.size(), p.size()); ++i) list.Push(error(m[i], p[i]));
-      out.Set(key, list);
+  std::vector<CharacteristicError> out;
+  for (const MetricDefinition& row : MetricTable(measured.kind())) {
+    if (std::find_if(std::begin(kSettings), std::end(kSettings), [&](const char* k) {
+          return std::string(k) == row.name;
+        }) != std::end(kSettings)) {
+      continue;
     }
+    CharacteristicError e;
+    e.metric = row.name;
+    if (row.value != nullptr) {
+      const std::optional<double> m = row.value(measured), p = row.value(predicted);
+      if (!m || !p) continue;
+      e.percent.push_back(error(*m, *p));
+    } else {
+      const std::optional<std::vector<double>> m = row.values(measured), p = row.values(predicted);
+      if (!m || !p || m->empty()) continue;
+      e.list = true;
+      for (std::size_t i = 0; i < std::min(m->size(), p->size()); ++i) e.percent.push_back(error((*m)[i], (*p)[i]));
+    }
+    out.push_back(std::move(e));
   }
   return out;
 }
@@ -272,6 +277,21 @@ SimulationEnvelope RecordEnvelope(const Trajectory& trial, const ModelState<doub
 
 }  // namespace
 
+Json ToJson(const std::vector<CharacteristicError>& errors) {
+  Json out = Json::Object();
+  auto number = [](const std::optional<double>& v) { return v ? Json(*v) : Json(); };
+  for (const CharacteristicError& e : errors) {
+    if (!e.list) {
+      out.Set(e.metric, number(e.percent.front()));
+      continue;
+    }
+    Json list = Json::Array();
+    for (const std::optional<double>& v : e.percent) list.Push(number(v));
+    out.Set(e.metric, list);
+  }
+  return out;
+}
+
 bool PredictionOptions::IsValid(std::string* why) const {
   if (!(initial_window >= 0) || !std::isfinite(initial_window)) {
     *why = "the initial window must be a non-negative number of seconds";
@@ -295,27 +315,27 @@ bool PredictionOptions::IsValid(std::string* why) const {
   return true;
 }
 
-Json WindowPrediction::ToJson() const {
+Json ToJson(const WindowPrediction& w) {
   auto num = [](double v) { return std::isfinite(v) ? Json(v) : Json(); };
   return Json::Object()
-      .Set("trial", file)
-      .Set("start_s", start)
-      .Set("horizon_s", horizon)
-      .Set("end_s", end)
-      .Set("endpoint_error_m", num(endpoint_error_m))
-      .Set("position_rms_m", num(position_rms_m))
-      .Set("diverged", diverged);
+      .Set("trial", w.file)
+      .Set("start_s", w.start)
+      .Set("horizon_s", w.horizon)
+      .Set("end_s", w.end)
+      .Set("endpoint_error_m", num(w.endpoint_error_m))
+      .Set("position_rms_m", num(w.position_rms_m))
+      .Set("diverged", w.diverged);
 }
 
-Json HorizonSummary::ToJson() const {
+Json ToJson(const HorizonSummary& h) {
   auto num = [](double v) { return std::isfinite(v) ? Json(v) : Json(); };
   return Json::Object()
-      .Set("horizon_s", horizon)
-      .Set("windows", windows)
-      .Set("diverged", diverged)
-      .Set("endpoint_mse_m2", num(endpoint_mse_m2))
-      .Set("endpoint_rms_m", num(endpoint_rms_m))
-      .Set("median_position_rms_m", num(median_position_rms_m));
+      .Set("horizon_s", h.horizon)
+      .Set("windows", h.windows)
+      .Set("diverged", h.diverged)
+      .Set("endpoint_mse_m2", num(h.endpoint_mse_m2))
+      .Set("endpoint_rms_m", num(h.endpoint_rms_m))
+      .Set("median_position_rms_m", num(h.median_position_rms_m));
 }
 
 ModelState<double> MeasuredState(const Trajectory& trial, double t0, double window, const std::string& file) {
@@ -443,54 +463,54 @@ std::optional<ManoeuvreSpec> RecogniseManoeuvre(const Trajectory& trial, double*
   return ManoeuvreSpec::Parse(text);
 }
 
-Json TrialPrediction::ToJson() const {
+Json ToJson(const TrialPrediction& t) {
   Json j = Json::Object();
-  j.Set("file", file);
-  j.Set("position_rms_m", position_rms_m);
-  j.Set("position_rms_L", position_rms_L);
-  j.Set("heading_rms_deg", heading_rms_deg);
-  j.Set("diverged", diverged);
-  j.Set("divergence_time_s", diverged ? Json(divergence_time) : Json());
-  j.Set("divergence_reason", diverged ? Json(divergence_reason) : Json());
-  j.Set("characteristics_measured", characteristics_measured);
-  j.Set("characteristics_predicted", characteristics_predicted);
-  j.Set("errors_percent", errors_percent);
-  j.Set("position_rms_before_divergence_m", diverged ? Json(position_rms_before_divergence_m) : Json());
-  j.Set("samples_compared", samples_compared);
-  j.Set("manoeuvre", manoeuvre.empty() ? Json() : Json(manoeuvre));
-  j.Set("manoeuvre_source", manoeuvre_source);
-  j.Set("mode", mode);
-  j.Set("rudder_source", rudder_source);
-  j.Set("start_time_s", start_time);
-  j.Set("execute_time_s", execute_time);
+  j.Set("file", t.file);
+  j.Set("position_rms_m", t.position_rms_m);
+  j.Set("position_rms_L", t.position_rms_L);
+  j.Set("heading_rms_deg", t.heading_rms_deg);
+  j.Set("diverged", t.diverged);
+  j.Set("divergence_time_s", t.diverged ? Json(t.divergence_time) : Json());
+  j.Set("divergence_reason", t.diverged ? Json(t.divergence_reason) : Json());
+  j.Set("characteristics_measured", ToJson(t.characteristics_measured));
+  j.Set("characteristics_predicted", ToJson(t.characteristics_predicted));
+  j.Set("errors_percent", t.errors_percent ? ToJson(*t.errors_percent) : Json());
+  j.Set("position_rms_before_divergence_m", t.diverged ? Json(t.position_rms_before_divergence_m) : Json());
+  j.Set("samples_compared", t.samples_compared);
+  j.Set("manoeuvre", t.manoeuvre.empty() ? Json() : Json(t.manoeuvre));
+  j.Set("manoeuvre_source", t.manoeuvre_source);
+  j.Set("mode", t.mode);
+  j.Set("rudder_source", t.rudder_source);
+  j.Set("start_time_s", t.start_time);
+  j.Set("execute_time_s", t.execute_time);
   Json x0 = Json::Object();
-  x0.Set("u_mps", initial_state[kU]).Set("v_mps", initial_state[kV]).Set("r_degps", RadToDeg(initial_state[kR]));
-  x0.Set("x_m", initial_state[kX0]).Set("y_m", initial_state[kY0]).Set("psi_deg", RadToDeg(initial_state[kPsi]));
-  x0.Set("delta_deg", RadToDeg(initial_state[kDelta]));
+  x0.Set("u_mps", t.initial_state[kU]).Set("v_mps", t.initial_state[kV]).Set("r_degps", RadToDeg(t.initial_state[kR]));
+  x0.Set("x_m", t.initial_state[kX0]).Set("y_m", t.initial_state[kY0]).Set("psi_deg", RadToDeg(t.initial_state[kPsi]));
+  x0.Set("delta_deg", RadToDeg(t.initial_state[kDelta]));
   j.Set("initial_state", x0);
   Json n = Json::Array();
-  for (const std::string& s : notes) n.Push(s);
+  for (const std::string& s : t.notes) n.Push(s);
   j.Set("notes", n);
   return j;
 }
 
-Json PredictionSummary::ToJson() const {
+Json ToJson(const PredictionSummary& p) {
   Json list = Json::Array();
-  for (const TrialPrediction& t : trials) list.Push(t.ToJson());
+  for (const TrialPrediction& t : p.trials) list.Push(ToJson(t));
   Json s = Json::Object();
-  s.Set("median_position_rms_m", median_position_rms_m);
-  s.Set("median_position_rms_L", median_position_rms_L);
-  s.Set("median_heading_rms_deg", median_heading_rms_deg);
-  s.Set("diverged", diverged);
-  s.Set("trials", static_cast<int>(trials.size()));
+  s.Set("median_position_rms_m", p.median_position_rms_m);
+  s.Set("median_position_rms_L", p.median_position_rms_L);
+  s.Set("median_heading_rms_deg", p.median_heading_rms_deg);
+  s.Set("diverged", p.diverged);
+  s.Set("trials", static_cast<int>(p.trials.size()));
   s.Set("medians_over", "trials that did not diverge");
   Json j = Json::Object();
   j.Set("trials", list);
   j.Set("summary", s);
-  if (!horizons.empty()) {
+  if (!p.horizons.empty()) {
     Json w = Json::Array(), h = Json::Array();
-    for (const WindowPrediction& x : windows) w.Push(x.ToJson());
-    for (const HorizonSummary& x : horizons) h.Push(x.ToJson());
+    for (const WindowPrediction& x : p.windows) w.Push(ToJson(x));
+    for (const HorizonSummary& x : p.horizons) h.Push(ToJson(x));
     j.Set("windows", w);
     j.Set("horizons", h);
   }
@@ -506,23 +526,27 @@ std::string PredictionSummary::Table() const {
     std::snprintf(b, sizeof(b), fmt, v);
     return std::string(b);
   };
-  auto err = [](const Json& e, const char* key) {
-    if (e.type() != Json::Type::kObject || e[key].type() != Json::Type::kNumber) return std::string("-");
+  // The first error of a metric (a list's first entry), or nullopt.
+  auto first = [](const TrialPrediction& t, const char* metric) -> std::optional<double> {
+    if (!t.errors_percent) return std::nullopt;
+    for (const CharacteristicError& e : *t.errors_percent) {
+      if (e.metric == metric) return e.percent.empty() ? std::nullopt : e.percent.front();
+    }
+    return std::nullopt;
+  };
+  auto err = [&](const TrialPrediction& t, const char* metric) {
+    const std::optional<double> v = first(t, metric);
+    if (!v) return std::string("-");
     char b[32];
-    std::snprintf(b, sizeof(b), "%+.1f", e[key].AsNumber());
+    std::snprintf(b, sizeof(b), "%+.1f", *v);
     return std::string(b);
   };
   std::snprintf(buf, sizeof(buf), "%-32s %-14s %-11s %9s %7s %9s %8s %8s %9s  %s\n", "trial", "manoeuvre", "mode",
                 "pos RMS m", "RMS L", "psi RMS", "adv %", "TD %", "OS1 %", "status");
   out += buf;
   for (const TrialPrediction& t : trials) {
-    std::string os1 = "-";
-    if (t.errors_percent.type() == Json::Type::kObject) {
-      const Json& os = t.errors_percent["overshoots_deg"];
-      if (os.type() == Json::Type::kArray && os.size() > 0 && os[0].type() == Json::Type::kNumber) {
-        os1 = num(os[0].AsNumber(), "%+.1f");
-      }
-    }
+    const std::optional<double> os = first(t, "overshoots_deg");
+    const std::string os1 = os ? num(*os, "%+.1f") : "-";
     std::string name = t.file;
     if (name.size() > 32) name = "..." + name.substr(name.size() - 29);
     const std::string status =
@@ -530,7 +554,7 @@ std::string PredictionSummary::Table() const {
     std::snprintf(buf, sizeof(buf), "%-32s %-14s %-11s %9s %7s %9s %8s %8s %9s  %s\n", name.c_str(),
                   t.manoeuvre.empty() ? "-" : t.manoeuvre.c_str(), t.mode.c_str(), num(t.position_rms_m, "%.3f").c_str(),
                   num(t.position_rms_L, "%.3f").c_str(), num(t.heading_rms_deg, "%.2f").c_str(),
-                  err(t.errors_percent, "advance_m").c_str(), err(t.errors_percent, "tactical_diameter_m").c_str(),
+                  err(t, "advance_m").c_str(), err(t, "tactical_diameter_m").c_str(),
                   os1.c_str(), status.c_str());
     out += buf;
   }

@@ -70,7 +70,7 @@ Json SensitivityDocument(const Ship& ship, const CoefficientSet& set, const Mano
   report.Set("method", method).Set("simulations", summary.simulations);
   report.Set("failed_simulations", summary.failed_simulations).Set("time_s", summary.seconds);
   report.Set("base", base).Set("coefficients", coefficients).Set("elasticities", elasticities);
-  report.Set("base_characteristics", summary.base_characteristics).Set("notes", StringArray(summary.notes));
+  report.Set("base_characteristics", ToJson(summary.base_characteristics)).Set("notes", StringArray(summary.notes));
   return report;
 }
 

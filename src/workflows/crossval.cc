@@ -24,7 +24,7 @@ Json Strings(const std::vector<std::string>& v) {
 
 Json Horizons(const std::vector<HorizonSummary>& v) {
   Json j = Json::Array();
-  for (const HorizonSummary& h : v) j.Push(h.ToJson());
+  for (const HorizonSummary& h : v) j.Push(ToJson(h));
   return j;
 }
 

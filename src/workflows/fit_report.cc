@@ -94,9 +94,9 @@ Json TrialJson(const Model& model, const Trial& trial, const TrialReport& tr) {
       std::string ignored;
       t.Set("manoeuvre", spec_text);
       t.Set("characteristics_measured",
-            ComputeCharacteristics(trial.data, spec, model.length(), tr.initial_state[0], &ignored));
+            ToJson(ComputeCharacteristics(trial.data, spec, model.length(), tr.initial_state[0], &ignored)));
       t.Set("characteristics_resimulated",
-            ComputeCharacteristics(tr.resimulated, spec, model.length(), tr.initial_state[0], &ignored));
+            ToJson(ComputeCharacteristics(tr.resimulated, spec, model.length(), tr.initial_state[0], &ignored)));
     } catch (const InputError& e) {
       t.Set("characteristics_note", e.what());
     }

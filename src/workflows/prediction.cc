@@ -17,7 +17,7 @@ void RunPredictionWorkflow(const Ship& ship, const CoefficientSet& set, const Mo
     throw InputError((options.source.empty() ? "" : options.source + ": ") + e.what());
   }
   Json& report = result->report;
-  report = result->summary.ToJson();
+  report = ToJson(result->summary);
   report.Set("ship", ship.id).Set("set", set.name);
   report.Set("closed_loop", EnumToString(kClosedLoopTable, options.prediction.closed_loop));
   report.Set("initial_window_s", options.prediction.initial_window).Set("command", options.command);

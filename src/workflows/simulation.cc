@@ -110,7 +110,8 @@ void RunManoeuvre(const Ship& ship, const CoefficientSet& set, const Model& mode
     result->revolutions = config.inputs.DescribeRevolutions(status.revolutions);
   }
   result->run.comments = RunComments(ship, set, model, spec, options, *result);
-  result->summary = ComputeCharacteristics(result->run, spec, model.length(), u0, &result->characteristics_text);
+  result->characteristics =
+      ComputeCharacteristics(result->run, spec, model.length(), u0, &result->characteristics_text);
   if (!options.noise.empty()) {
     AddMeasurementNoise(options.noise, options.seed, &result->run);
     result->run.comments.push_back("SYNTHETIC TRIAL: simulated by shipfit, noise " + options.noise + ", seed " +
@@ -118,6 +119,7 @@ void RunManoeuvre(const Ship& ship, const CoefficientSet& set, const Model& mode
   }
 
   Json& summary = result->summary;
+  summary = ToJson(result->characteristics);
   summary.Set("ship", ship.id).Set("set", set.name).Set("manoeuvre", spec.text).Set("U0_mps", u0);
   summary.Set("integrator", result->integrator)
       .Set("integrator_steps", static_cast<double>(status.statistics.steps));

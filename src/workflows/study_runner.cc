@@ -61,7 +61,7 @@ Trajectory SimulateRun(const Model& model, const ManoeuvreSpec& spec, double u0,
   return run;
 }
 
-Json Characteristics(const Trajectory& run, const ManoeuvreSpec& spec, double length, double u0) {
+ManoeuvreCharacteristics Characteristics(const Trajectory& run, const ManoeuvreSpec& spec, double length, double u0) {
   std::string text;
   return ComputeCharacteristics(run, spec, length, u0, &text);
 }
@@ -121,7 +121,7 @@ void Preflight(const Run& run) {
   auto check_metrics = [&](int line, const char* element, const ManoeuvreSpec& spec, const SimulationConfig& config,
                            const std::vector<std::string>& metrics, const std::vector<std::string>& plot_metrics) {
     Trajectory run;
-    Json base;
+    ManoeuvreCharacteristics base;
     std::string why;
     SimulationConfig with_inputs = config;
     DefaultInputs(*c->db_model, &with_inputs.inputs);

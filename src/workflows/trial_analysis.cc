@@ -79,7 +79,8 @@ void AnalyseTrial(Trajectory trial, const ManoeuvreSpec& spec, const TrialAnalys
   if (!(analysis->speed > 0)) {
     throw InputError(options.file + ": give --speed or --ship (the approach speed U0 is unknown)");
   }
-  Json summary = ComputeCharacteristics(trial, spec, analysis->length, analysis->speed, &analysis->text);
+  analysis->characteristics = ComputeCharacteristics(trial, spec, analysis->length, analysis->speed, &analysis->text);
+  Json summary = ToJson(analysis->characteristics);
   if (!analysis->length_known) {
     Json reduced = Json::Object();
     for (const auto& [key, value] : summary.members()) {

@@ -71,7 +71,8 @@ std::vector<std::string> DefaultValidationMetrics(const ManoeuvreSpec& spec) {
 }
 
 std::vector<std::string> ValidationMetrics(const std::vector<std::string>& requested, const ManoeuvreSpec& spec,
-                                           const Json& predicted, const Json& measured) {
+                                           const ManoeuvreCharacteristics& predicted,
+                                           const ManoeuvreCharacteristics& measured) {
   std::vector<std::string> names = requested.empty() ? DefaultValidationMetrics(spec) : requested;
   const std::vector<std::string> defined = DefinedMetricNames(predicted);
   CheckMetricsDefined(names, defined, spec);
@@ -92,7 +93,7 @@ void RunValidation(const Ship& ship, const CoefficientSet& set, const Model& mod
   const double u0 = TrialApproachSpeed(trial, model.design_speed(), &u0_source);
   const double length = model.length();
   std::string text;
-  const Json measured = ComputeCharacteristics(trial, spec, length, u0, &text);
+  const ManoeuvreCharacteristics measured = ComputeCharacteristics(trial, spec, length, u0, &text);
   SimulationConfig config = options.simulation;
   config.approach_speed = u0;
   std::string why;
@@ -103,7 +104,7 @@ void RunValidation(const Ship& ship, const CoefficientSet& set, const Model& mod
     throw InputError((options.source.empty() ? "" : options.source + ": ") + "ship '" + ship.id + "', set '" +
                      set.name + "': " + status.message);
   }
-  const Json predicted = ComputeCharacteristics(run, spec, length, u0, &text);
+  const ManoeuvreCharacteristics predicted = ComputeCharacteristics(run, spec, length, u0, &text);
   ValidationOptions validation;
   validation.metrics = ValidationMetrics(options.metrics, spec, predicted, measured);
   validation.uncertainty_std = options.uncertainty_std;
@@ -147,8 +148,8 @@ Json RowJson(const ValidationRow& r) {
 
 }  // namespace
 
-void Validate(const Json& predicted, const Json& measured, const ValidationOptions& options,
-              ValidationSummary* summary) {
+void Validate(const ManoeuvreCharacteristics& predicted, const ManoeuvreCharacteristics& measured,
+              const ValidationOptions& options, ValidationSummary* summary) {
   *summary = ValidationSummary();
   const std::map<std::string, double> s_metrics = NumericMetrics(predicted);
   const std::map<std::string, double> d_metrics = NumericMetrics(measured);

@@ -25,7 +25,7 @@ constexpr double kMaxStep = 10.0;
 struct StepRun {
   double step = 0.0;
   long rk4_steps = 0;
-  Json characteristics;
+  ManoeuvreCharacteristics characteristics;
   std::map<std::string, double> metrics;
 };
 
@@ -169,22 +169,6 @@ std::vector<std::string> StepNotes(const Model& model, const ManoeuvreSpec& spec
 }
 
 }  // namespace
-
-std::vector<std::string> DefinedMetricNames(const Json& characteristics) {
-  std::vector<std::string> names;
-  for (const auto& [key, value] : characteristics.members()) {
-    if (value.type() == Json::Type::kNumber || value.IsNull()) {
-      names.push_back(key);
-    } else if (value.type() == Json::Type::kArray) {
-      for (std::size_t i = 0; i < value.size(); ++i) {
-        if (value[i].type() == Json::Type::kNumber || value[i].IsNull()) {
-          names.push_back(key + "_" + std::to_string(i + 1));
-        }
-      }
-    }
-  }
-  return names;
-}
 
 void CheckMetricsDefined(const std::vector<std::string>& names, const std::vector<std::string>& available,
                          const ManoeuvreSpec& spec) {

@@ -75,17 +75,17 @@ TEST(ImoCriteria, NotReachedValueIsNotEvaluatedAndWrittenAsNull) {
   const CriterionCheck check = CheckImoTacticalDiameter(std::nullopt, kLength);
   EXPECT_FALSE(check.evaluated);
   EXPECT_FALSE(check.pass);
-  const Json j = CriterionToJson(check);
+  const Json j = ToJson(check);
   EXPECT_TRUE(j["value"].IsNull());
   EXPECT_TRUE(j["pass"].IsNull());
   EXPECT_TRUE(j["margin"].IsNull());
   EXPECT_DOUBLE_EQ(j["limit"].AsNumber(), 800.0);
 
-  const Json pass = CriterionToJson(CheckImoAdvance(720.0, kLength));
+  const Json pass = ToJson(CheckImoAdvance(720.0, kLength));
   EXPECT_EQ(pass["pass"].type(), Json::Type::kBool);
   EXPECT_TRUE(pass["pass"].AsBool());
   EXPECT_DOUBLE_EQ(pass["margin"].AsNumber(), 0.0);
-  const Json both = CriteriaToJson({CheckImoAdvance(1.0, kLength), check});
+  const Json both = ToJson({CheckImoAdvance(1.0, kLength), check});
   EXPECT_TRUE(both.Has("advance"));
   EXPECT_TRUE(both.Has("tactical_diameter"));
 }

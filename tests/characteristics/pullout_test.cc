@@ -68,7 +68,7 @@ TEST(PullOut, UnstableShipKeepsAResidualYawRate) {
   EXPECT_NEAR(*r.residual_ratio, 0.15 / 0.8, 1e-9);
   EXPECT_NEAR(*r.time_constant, 30.0, kFitTol);
   EXPECT_LT(*r.residual_yaw_rate_std, kResidualTol);
-  const Json j = PullOutToJson(r);
+  const Json j = ToJson(r);
   EXPECT_NEAR(j["residual_yaw_rate_degps"].AsNumber(), -0.15, 1e-9);
   EXPECT_NEAR(j["time_constant_s"].AsNumber(), 30.0, kFitTol);
 }
@@ -86,7 +86,7 @@ TEST(PullOut, ShortRecordHasNoResidual) {
   const PullOutCharacteristics r = Compute(MakePullOut(DegToRad(0.6), 0.0, 25.0, 100.0, 140.0, 0.5), 100.0);
   EXPECT_FALSE(r.residual_yaw_rate);
   EXPECT_FALSE(r.notes.empty());
-  EXPECT_TRUE(PullOutToJson(r)["residual_yaw_rate_degps"].IsNull());
+  EXPECT_TRUE(ToJson(r)["residual_yaw_rate_degps"].IsNull());
 }
 
 TEST(PullOut, BadInputIsAnInputError) {

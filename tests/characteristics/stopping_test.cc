@@ -53,10 +53,10 @@ TEST(Stopping, HeadReachTrackReachAndLateralDeviationOfAKnownRecord) {
   EXPECT_NEAR(*c.track_reach, std::hypot(V * ts - 0.5 * a * ts * ts, w * ts), 0.05);  // the path is nearly straight
   EXPECT_GE(*c.track_reach, *c.head_reach);
   // 39.6 m of track against 15 L = 150 m: pass; with L = 2 m (30 m) it fails.
-  EXPECT_TRUE(StoppingToJson(c)["imo_stopping_pass"].AsBool());
+  EXPECT_TRUE(ToJson(c)["imo_stopping_pass"].AsBool());
   in.length = 2.0;
   ComputeStopping(rec, in, &c);
-  EXPECT_FALSE(StoppingToJson(c)["imo_stopping_pass"].AsBool());
+  EXPECT_FALSE(ToJson(c)["imo_stopping_pass"].AsBool());
 }
 
 TEST(Stopping, AShipThatDoesNotStopHasNoDistancesAndNoVerdict) {
@@ -67,7 +67,7 @@ TEST(Stopping, AShipThatDoesNotStopHasNoDistancesAndNoVerdict) {
   StoppingCharacteristics c;
   ComputeStopping(rec, in, &c);
   EXPECT_FALSE(c.time_to_stop.has_value());
-  const Json j = StoppingToJson(c);
+  const Json j = ToJson(c);
   EXPECT_TRUE(j["head_reach_m"].IsNull());
   EXPECT_TRUE(j["imo_stopping_pass"].IsNull());
   in.order_time = 500.0;

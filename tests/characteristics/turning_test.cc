@@ -200,7 +200,7 @@ TEST(Turning, RecordTooShortReportsNotReachedNotZero) {
   EXPECT_FALSE(r.notes.empty());
   EXPECT_FALSE(r.imo[1].evaluated);
 
-  const Json j = TurningToJson(r);
+  const Json j = ToJson(r);
   for (const char* key : {"tactical_diameter_m", "t180_s", "tactical_diameter_L", "steady_turning_diameter_m",
                           "steady_turning_diameter_L", "max_transfer_m", "max_transfer_L"}) {
     EXPECT_TRUE(j.Has(key)) << key;
@@ -234,7 +234,7 @@ TEST(Turning, RecordBelowThreeHundredSixtyDegreesHasNoSteadyWindow) {
 }
 
 TEST(Turning, JsonHasEveryContractKey) {
-  const Json j = TurningToJson(Compute(MakeCircle(CircleSpec{}), Input(+1)));
+  const Json j = ToJson(Compute(MakeCircle(CircleSpec{}), Input(+1)));
   for (const char* key :
        {"advance_m", "transfer_m", "tactical_diameter_m", "t90_s", "t180_s", "steady_turning_diameter_m",
         "steady_turning_diameter_fit_m", "steady_speed_ratio", "steady_drift_deg", "max_advance_m",

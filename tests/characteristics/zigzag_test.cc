@@ -252,7 +252,7 @@ TEST(Zigzag, SecondExecuteNotReached) {
   EXPECT_FALSE(r.initial_turning_time);
   EXPECT_FALSE(r.period);
   EXPECT_FALSE(r.initial_turning_distance);
-  const Json j = ZigzagToJson(r);
+  const Json j = ToJson(r);
   EXPECT_TRUE(j["time_to_first_execute_s"].IsNull());
   EXPECT_EQ(j["overshoots_deg"].size(), 0u);
   EXPECT_TRUE(j["imo"]["first_overshoot"]["pass"].IsNull());
@@ -261,7 +261,7 @@ TEST(Zigzag, SecondExecuteNotReached) {
 TEST(Zigzag, JsonHasEveryContractKey) {
   const SyntheticZigzag z(kExtrema, kOmega, kHalfWidth, 260.0);
   const std::vector<double> executes = ExpectedExecutes(z, 10.0);
-  const Json j = ZigzagToJson(Compute(z.Sample(+1, 0.0, kSpeed, 1.0, executes, 10.0), Input(+1)));
+  const Json j = ToJson(Compute(z.Sample(+1, 0.0, kSpeed, 1.0, executes, 10.0), Input(+1)));
   for (const char* key :
        {"overshoots_deg", "overshoot_times_s", "execute_times_s", "time_to_first_execute_s", "period_s",
         "period2_s", "time_to_check_yaw_s", "initial_turning_distance_m", "imo"}) {
@@ -294,7 +294,7 @@ TEST(Zigzag, TwentyTwentyHasOnlyTheFirstOvershootCriterion) {
   EXPECT_EQ(r.imo[0].key, "first_overshoot");
   EXPECT_DOUBLE_EQ(r.imo[0].limit, 25.0);
   EXPECT_TRUE(r.imo[0].pass);
-  const Json j = ZigzagToJson(r);
+  const Json j = ToJson(r);
   EXPECT_EQ(j["imo"].size(), 1u);
   EXPECT_TRUE(j["imo"].Has("first_overshoot"));
 }
@@ -305,7 +305,7 @@ TEST(Zigzag, OtherZigzagsHaveNoImoCriterion) {
   EXPECT_TRUE(r.imo.empty());
   ASSERT_GE(r.overshoots.size(), 1u);
   EXPECT_NEAR(RadToDeg(r.overshoots[0]), 5.3, kExactAngleTol);
-  const Json j = ZigzagToJson(r);
+  const Json j = ToJson(r);
   EXPECT_EQ(j["imo"].type(), Json::Type::kObject);
   EXPECT_EQ(j["imo"].size(), 0u);
 }

@@ -144,12 +144,13 @@ TEST(HarbourModel, AsternThrustDeceleratesAndAStoppedPropellerGivesNone) {
   const auto full = EssoModel(db);
   ASSERT_TRUE(Simulate(*full, ManoeuvreSpec::Parse("stop:-8/0"), config, &run).ok());
   std::string text;
-  const Json j = ComputeCharacteristics(run, ManoeuvreSpec::Parse("stop:-8/0"), kL, 0.3163326254, &text);
-  EXPECT_NEAR(j["time_to_stop_s"].AsNumber(), 87.125, 0.02);
-  EXPECT_NEAR(j["head_reach_m"].AsNumber(), 11.198, 2e-3);
-  EXPECT_NEAR(j["track_reach_m"].AsNumber(), 12.157, 2e-3);
-  EXPECT_NEAR(j["lateral_deviation_m"].AsNumber(), 3.287, 2e-3);
-  EXPECT_TRUE(j["imo_stopping_pass"].AsBool());
+  const ManoeuvreCharacteristics j = ComputeCharacteristics(run, ManoeuvreSpec::Parse("stop:-8/0"), kL, 0.3163326254, &text);
+  EXPECT_NEAR(NumericMetrics(j).at("time_to_stop_s"), 87.125, 0.02);
+  EXPECT_NEAR(NumericMetrics(j).at("head_reach_m"), 11.198, 2e-3);
+  EXPECT_NEAR(NumericMetrics(j).at("track_reach_m"), 12.157, 2e-3);
+  EXPECT_NEAR(NumericMetrics(j).at("lateral_deviation_m"), 3.287, 2e-3);
+  ASSERT_TRUE(j.stopping->imo.front().evaluated);
+  EXPECT_TRUE(j.stopping->imo.front().pass);
 }
 
 // The quadrants' boundaries: the thrust is continuous where u changes sign at n > 0 and at n < 0, at the

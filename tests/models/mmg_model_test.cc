@@ -43,7 +43,7 @@ SimulationConfig SelfPropelled() {
   return config;
 }
 
-Json Turn(const Model& model, const std::string& spec) {
+ManoeuvreCharacteristics Turn(const Model& model, const std::string& spec) {
   Trajectory run;
   const SimulationStatus status = Simulate(model, ManoeuvreSpec::Parse(spec), SelfPropelled(), &run);
   EXPECT_TRUE(status.ok()) << status.message;
@@ -128,12 +128,12 @@ TEST(MmgModel, AgreesWithAnIndependentImplementation) {
 TEST(MmgModel, TurningCircleMatchesTheSimmanFreeRunningTests) {
   const Database db = Kvlcc2();
   const auto model = Kvlcc2Model(db);
-  const Json stbd = Turn(*model, "turn:35");
-  const Json port = Turn(*model, "turn:-35");
-  EXPECT_NEAR(stbd["advance_m"].AsNumber() / kL, 3.02, 0.302);
-  EXPECT_NEAR(stbd["tactical_diameter_m"].AsNumber() / kL, 3.07, 0.307);
-  EXPECT_NEAR(port["advance_m"].AsNumber() / kL, 3.09, 0.309);
-  EXPECT_NEAR(port["tactical_diameter_m"].AsNumber() / kL, 3.33, 0.333);
+  const ManoeuvreCharacteristics stbd = Turn(*model, "turn:35");
+  const ManoeuvreCharacteristics port = Turn(*model, "turn:-35");
+  EXPECT_NEAR(NumericMetrics(stbd).at("advance_m") / kL, 3.02, 0.302);
+  EXPECT_NEAR(NumericMetrics(stbd).at("tactical_diameter_m") / kL, 3.07, 0.307);
+  EXPECT_NEAR(NumericMetrics(port).at("advance_m") / kL, 3.09, 0.309);
+  EXPECT_NEAR(NumericMetrics(port).at("tactical_diameter_m") / kL, 3.33, 0.333);
 }
 
 TEST(MmgModel, ZigzagsRunBothWays) {
@@ -144,22 +144,22 @@ TEST(MmgModel, ZigzagsRunBothWays) {
     const SimulationStatus status = Simulate(*model, ManoeuvreSpec::Parse(spec), SelfPropelled(), &run);
     EXPECT_EQ(status.reason, SimulationStatus::kManoeuvreComplete) << spec << ": " << status.message;
     std::string text;
-    const Json c = ComputeCharacteristics(run, ManoeuvreSpec::Parse(spec), kL, 1.179, &text);
-    ASSERT_GE(c["overshoots_deg"].size(), 2u) << spec;
-    EXPECT_GT(c["overshoots_deg"][0].AsNumber(), 1.0) << spec;
+    const ManoeuvreCharacteristics c = ComputeCharacteristics(run, ManoeuvreSpec::Parse(spec), kL, 1.179, &text);
+    ASSERT_GE(c.zigzag->overshoots.size(), 2u) << spec;
+    EXPECT_GT(NumericMetrics(c).at("overshoots_deg_1"), 1.0) << spec;
   }
 }
 
 // The full-scale ship shares the non-dimensional set: Froude similarity of the trajectory in L.
 TEST(MmgModel, FullScaleTurnIsSimilarToTheModel) {
   const Database db = Kvlcc2();
-  const Json model_scale = Turn(*Kvlcc2Model(db), "turn:35");
+  const ManoeuvreCharacteristics model_scale = Turn(*Kvlcc2Model(db), "turn:35");
   const auto full = Kvlcc2Model(db, "kvlcc2-320m");
-  const Json full_scale = Turn(*full, "turn:35");
+  const ManoeuvreCharacteristics full_scale = Turn(*full, "turn:35");
   // Not exact: U0 = 15.5 kn is Fn 0.142 like the model, but the rudder rate is 2.32 deg/s (not
   // 15.68 / sqrt(45.7) = 2.32 exactly) and the full-scale ship's D_P/L, A_R/(L d) differ slightly.
-  EXPECT_NEAR(full_scale["tactical_diameter_m"].AsNumber() / 320.0,
-              model_scale["tactical_diameter_m"].AsNumber() / kL, 0.1 * model_scale["tactical_diameter_m"].AsNumber() / kL);
+  EXPECT_NEAR(NumericMetrics(full_scale).at("tactical_diameter_m") / 320.0,
+              NumericMetrics(model_scale).at("tactical_diameter_m") / kL, 0.1 * NumericMetrics(model_scale).at("tactical_diameter_m") / kL);
 }
 
 // A constant n above the self-propulsion point accelerates the ship; a revolutions input is required.

@@ -105,7 +105,7 @@ class PlotTest : public ::testing::Test {
     EXPECT_TRUE(Simulate(*model_, ManoeuvreSpec::Parse(spec), config, &run).ok());
     return run;
   }
-  static Json Characteristics(const Trajectory& run, const std::string& spec) {
+  static ManoeuvreCharacteristics Characteristics(const Trajectory& run, const std::string& spec) {
     std::string text;
     return ComputeCharacteristics(run, ManoeuvreSpec::Parse(spec), model_->length(), model_->design_speed(), &text);
   }
@@ -165,7 +165,7 @@ TEST(Figure, EscapesTextAndPrefixesIds) {
 
 TEST_F(PlotTest, TrajectoryHasEqualAxesOutlinesDimensionsAndPalette) {
   const Trajectory run = Run("turn:35");
-  const Json c = Characteristics(run, "turn:35");
+  const ManoeuvreCharacteristics c = Characteristics(run, "turn:35");
   const Trajectory trial = ReadTrajectoryCsv(testing::SourcePath("trials/mariner/turn35.csv"));
   plot::TrajectoryPlotOptions o;
   o.title = "turn";
@@ -203,7 +203,7 @@ TEST_F(PlotTest, TrajectoryHasEqualAxesOutlinesDimensionsAndPalette) {
   for (const XMLElement* d : dims) {
     const std::string name = d->Attribute("data-dimension");
     names.insert(name);
-    const double value = c[name + "_m"].AsNumber();
+    const double value = NumericMetrics(c).at(name + "_m");
     EXPECT_NEAR(d->DoubleAttribute("data-value"), value, 1e-6 * value) << name;
     const std::vector<const XMLElement*> line = ByClass(d, "dimension-line");
     ASSERT_EQ(line.size(), 1u);
@@ -237,7 +237,7 @@ TEST_F(PlotTest, TrajectoryHasEqualAxesOutlinesDimensionsAndPalette) {
 
 TEST_F(PlotTest, PortTurnMirrorsTheDimensions) {
   const Trajectory run = Run("turn:-35");
-  const Json c = Characteristics(run, "turn:-35");
+  const ManoeuvreCharacteristics c = Characteristics(run, "turn:-35");
   plot::TrajectoryPlotOptions o;
   o.ship = plot::ShipOutline{model_->length(), 20.0};
   o.characteristics = &c;
@@ -245,7 +245,7 @@ TEST_F(PlotTest, PortTurnMirrorsTheDimensions) {
   Parse(plot::TrajectoryPlot({{"port", &run, false, ""}}, o).ToSvg("port"), &p);
   for (const XMLElement* d : ByClass(p.root, "dimension")) {
     const std::string name = d->Attribute("data-dimension");
-    EXPECT_NEAR(d->DoubleAttribute("data-value"), c[name + "_m"].AsNumber(), 1e-6 * c[name + "_m"].AsNumber());
+    EXPECT_NEAR(d->DoubleAttribute("data-value"), NumericMetrics(c).at(name + "_m"), 1e-6 * NumericMetrics(c).at(name + "_m"));
   }
   EXPECT_EQ(ByClass(p.root, "dimension").size(), 3u);
   for (const XMLElement* e : ByClass(p.root, "ship-outline")) EXPECT_DOUBLE_EQ(e->DoubleAttribute("data-beam"), 20.0);
@@ -253,20 +253,20 @@ TEST_F(PlotTest, PortTurnMirrorsTheDimensions) {
 
 TEST_F(PlotTest, ZigzagAnnotatesEveryOvershoot) {
   const Trajectory run = Run("zigzag:20/20");
-  const Json c = Characteristics(run, "zigzag:20/20");
+  const ManoeuvreCharacteristics c = Characteristics(run, "zigzag:20/20");
   plot::ZigzagPlotOptions o;
   o.characteristics = &c;
   Parsed p;
   Parse(plot::ZigzagPlot({{"prediction", &run, false, ""}}, o).ToSvg("zigzag"), &p);
   const std::vector<const XMLElement*> os = ByClass(p.root, "overshoot");
-  ASSERT_EQ(os.size(), c["overshoots_deg"].size());
+  ASSERT_EQ(os.size(), c.zigzag->overshoots.size());
   ASSERT_GE(os.size(), 2u);
   const std::vector<const XMLElement*> axes = ByClass(p.root, "zigzag");
   ASSERT_EQ(axes.size(), 1u);
   const double sy = TickScale(axes[0], "tick-y", false);
   for (std::size_t k = 0; k < os.size(); ++k) {
     EXPECT_EQ(os[k]->IntAttribute("data-index"), static_cast<int>(k + 1));
-    const double value = c["overshoots_deg"][k].AsNumber();
+    const double value = NumericMetrics(c).at("overshoots_deg_" + std::to_string(k + 1));
     EXPECT_NEAR(os[k]->DoubleAttribute("data-value"), value, 1e-9);
     // The arrow spans the overshoot: from the check heading to the peak (1 s samples: within 0.05 deg).
     const XMLElement* line = os[k]->FirstChildElement("line");
@@ -283,7 +283,7 @@ TEST_F(PlotTest, ZigzagAnnotatesEveryOvershoot) {
 
 TEST_F(PlotTest, HistoriesShowEveryChannelAndTheThreeRudderAngles) {
   const Trajectory run = Run("turn:35");
-  const Json c = Characteristics(run, "turn:35");
+  const ManoeuvreCharacteristics c = Characteristics(run, "turn:35");
   plot::HistoryPlotOptions o;
   o.characteristics = &c;
   Parsed p;

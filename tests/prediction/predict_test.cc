@@ -16,6 +16,15 @@
 namespace shipfit {
 namespace {
 
+// The relative error of `metric` in a trial's prediction, or nullptr.
+const CharacteristicError* ErrorOf(const TrialPrediction& t, const std::string& metric) {
+  if (!t.errors_percent) return nullptr;
+  for (const CharacteristicError& e : *t.errors_percent) {
+    if (e.metric == metric) return &e;
+  }
+  return nullptr;
+}
+
 std::shared_ptr<const Model> Mariner(double nr = 0.0, double scale_nd = 1.0) {
   Database db = ReadDatabase(testing::SourcePath("coefficients/mariner.xml"));
   Ship& ship = db.ships.front();
@@ -60,9 +69,10 @@ TEST(Predict, FromTheMeasuredStateReproducesASimulationStartedThere) {
   EXPECT_EQ(p.samples_compared, static_cast<int>(run.size()));
   EXPECT_LT(p.position_rms_m, 1e-3);
   EXPECT_LT(p.heading_rms_deg, 1e-4);
-  ASSERT_EQ(p.errors_percent.type(), Json::Type::kObject);
-  EXPECT_LT(std::abs(p.errors_percent["advance_m"].AsNumber()), 0.01);
-  EXPECT_LT(std::abs(p.errors_percent["tactical_diameter_m"].AsNumber()), 0.01);
+  ASSERT_TRUE(p.errors_percent.has_value());
+  ASSERT_NE(ErrorOf(p, "advance_m"), nullptr);
+  EXPECT_LT(std::abs(ErrorOf(p, "advance_m")->percent.at(0).value()), 0.01);
+  EXPECT_LT(std::abs(ErrorOf(p, "tactical_diameter_m")->percent.at(0).value()), 0.01);
   RecordProperty("position_rms_m", std::to_string(p.position_rms_m));
   std::printf("turn:35 from an offset state: position RMS %.3g m, heading RMS %.3g deg\n", p.position_rms_m,
               p.heading_rms_deg);
@@ -131,10 +141,11 @@ TEST(Predict, ClosedLoopZigzagOfACourseUnstableShip) {
   EXPECT_FALSE(c.trials[0].diverged);
   EXPECT_FALSE(r.trials[0].diverged);
   EXPECT_LT(c.trials[0].position_rms_m, 0.1);
-  ASSERT_EQ(c.trials[0].errors_percent["overshoots_deg"].type(), Json::Type::kArray);
-  EXPECT_GE(c.trials[0].errors_percent["overshoots_deg"].size(), 4u);
-  for (std::size_t k = 0; k < c.trials[0].errors_percent["overshoots_deg"].size(); ++k) {
-    EXPECT_LT(std::abs(c.trials[0].errors_percent["overshoots_deg"][k].AsNumber()), 0.5) << k;
+  const CharacteristicError* os = ErrorOf(c.trials[0], "overshoots_deg");
+  ASSERT_TRUE(os != nullptr && os->list);
+  EXPECT_GE(os->percent.size(), 4u);
+  for (std::size_t k = 0; k < os->percent.size(); ++k) {
+    EXPECT_LT(std::abs(os->percent[k].value()), 0.5) << k;
   }
   // Even with the true model, replaying the rudder command sampled at 0.5 s (a switch between two
   // samples becomes a ramp) lets the unstable hull wander: the closed loop does not.
@@ -155,8 +166,8 @@ TEST(Predict, ClosedLoopZigzagOfACourseUnstableShip) {
               c2.trials[0].position_rms_m, drift_closed, r2.trials[0].diverged ? "DIVERGED " : "",
               r2.trials[0].position_rms_m, drift_replay);
   EXPECT_FALSE(c2.trials[0].diverged) << c2.trials[0].divergence_reason;
-  ASSERT_EQ(c2.trials[0].characteristics_predicted["overshoots_deg"].type(), Json::Type::kArray);
-  EXPECT_GE(c2.trials[0].characteristics_predicted["overshoots_deg"].size(), 4u);
+  ASSERT_TRUE(c2.trials[0].characteristics_predicted.zigzag.has_value());
+  EXPECT_GE(c2.trials[0].characteristics_predicted.zigzag->overshoots.size(), 4u);
   EXPECT_LT(std::abs(drift_closed), 1.0);
   if (!r2.trials[0].diverged) {
     EXPECT_GT(std::abs(drift_replay), 2.0);
@@ -205,8 +216,8 @@ TEST(Predict, ClosedLoopZigzagAfterARecordedApproach) {
   EXPECT_DOUBLE_EQ(p.execute_time, 0.0);
   EXPECT_FALSE(p.diverged) << p.divergence_reason;
   EXPECT_LT(p.position_rms_m, 0.1);
-  ASSERT_EQ(p.errors_percent["overshoots_deg"].type(), Json::Type::kArray);
-  EXPECT_LT(std::abs(p.errors_percent["overshoots_deg"][0].AsNumber()), 0.5);
+  ASSERT_TRUE(ErrorOf(p, "overshoots_deg") != nullptr && ErrorOf(p, "overshoots_deg")->list);
+  EXPECT_LT(std::abs(ErrorOf(p, "overshoots_deg")->percent.at(0).value()), 0.5);
   std::printf("zigzag after a 40 s recorded approach: position RMS %.3g m\n", p.position_rms_m);
 }
 
@@ -254,7 +265,7 @@ TEST(Predict, DivergenceIsReportedWithItsTime) {
   EXPECT_TRUE(std::isnan(p.position_rms_m));
   EXPECT_EQ(s.diverged, 1);
   EXPECT_TRUE(std::isnan(s.median_position_rms_m));
-  const Json j = Json::Parse(s.ToJson().Dump(), "PRED.json");
+  const Json j = Json::Parse(ToJson(s).Dump(), "PRED.json");
   EXPECT_TRUE(j["trials"][0]["diverged"].AsBool());
   EXPECT_TRUE(j["trials"][0]["position_rms_m"].IsNull());
   EXPECT_NEAR(j["trials"][0]["divergence_time_s"].AsNumber(), p.divergence_time, 1e-9);
@@ -270,7 +281,7 @@ TEST(Predict, PredJsonKeys) {
   ASSERT_TRUE(Simulate(*model, ManoeuvreSpec::Parse("turn:35"), config, &run).ok());
   PredictionSummary s;
   Predict(*model, {AsTrial(run, "a", "turn:35"), AsTrial(run, "b", "turn:35")}, PredictionOptions(), &s);
-  const Json j = Json::Parse(s.ToJson().Dump(), "PRED.json");
+  const Json j = Json::Parse(ToJson(s).Dump(), "PRED.json");
   ASSERT_EQ(j["trials"].size(), 2u);
   for (const char* key : {"file", "position_rms_m", "position_rms_L", "heading_rms_deg", "diverged",
                           "divergence_time_s", "divergence_reason", "characteristics_measured",

@@ -96,7 +96,7 @@ TEST(PredictionWindows, TheWindowsOfAModelsOwnRunAreReproduced) {
     EXPECT_NEAR(h.endpoint_mse_m2, h.endpoint_rms_m * h.endpoint_rms_m, 1e-15);
   }
   for (const WindowPrediction& w : summary.windows) EXPECT_NEAR(w.end - w.start, w.horizon, 1e-9);
-  const Json j = summary.ToJson();
+  const Json j = ToJson(summary);
   EXPECT_EQ(j["windows"].size(), summary.windows.size());
   EXPECT_TRUE(j["horizons"][0].Has("endpoint_mse_m2"));
 }

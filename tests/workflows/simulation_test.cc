@@ -55,8 +55,9 @@ TEST(RunManoeuvre, MarinerTurnMatchesTheCli) {
   Trajectory direct;
   Simulate(*m.model, ManoeuvreSpec::Parse("turn:35"), SimulationConfig(), &direct);
   std::string text;
-  const Json d = ComputeCharacteristics(direct, ManoeuvreSpec::Parse("turn:35"), m.model->length(), 7.7175, &text);
-  EXPECT_EQ(d["advance_m"].AsNumber(), j["advance_m"].AsNumber());
+  const ManoeuvreCharacteristics d =
+      ComputeCharacteristics(direct, ManoeuvreSpec::Parse("turn:35"), m.model->length(), 7.7175, &text);
+  EXPECT_EQ(d.turning->advance.value(), j["advance_m"].AsNumber());
   EXPECT_EQ(text, result.characteristics_text);
 }
 

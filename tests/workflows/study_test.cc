@@ -142,8 +142,8 @@ TEST(RunStudy, FitsAndPredictsASmallStudy) {
   // The fit to this very trial predicts it at least as well as the database does.
   EXPECT_LE(t.fit_prediction->position_rms_m, t.db_prediction->position_rms_m * 1.01);
   // The Mariner's measured and predicted tactical diameters: about 1000 m, within 20 % of each other.
-  const double measured = t.measured_c["tactical_diameter_m"].AsNumber();
-  const double fitted = t.fit_c["tactical_diameter_m"].AsNumber();
+  const double measured = t.measured_c.turning->tactical_diameter.value();
+  const double fitted = t.fit_c.turning->tactical_diameter.value();
   EXPECT_GT(measured, 500.0);
   EXPECT_NEAR(fitted, measured, 0.2 * measured);
 

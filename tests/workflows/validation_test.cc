@@ -16,10 +16,14 @@ namespace shipfit {
 namespace {
 
 TEST(Validate, HandMadeCase) {
-  Json predicted = Json::Object();
-  predicted.Set("advance_m", 110.0).Set("transfer_m", 50.0).Set("t90_s", Json());
-  Json measured = Json::Object();
-  measured.Set("advance_m", 100.0).Set("transfer_m", 52.0).Set("t90_s", 30.0);
+  ManoeuvreCharacteristics predicted, measured;
+  predicted.turning.emplace();
+  predicted.turning->advance = 110.0;
+  predicted.turning->transfer = 50.0;  // t90 not reached
+  measured.turning.emplace();
+  measured.turning->advance = 100.0;
+  measured.turning->transfer = 52.0;
+  measured.turning->t90 = 30.0;
   ValidationOptions options;
   options.metrics = {"advance_m", "transfer_m", "t90_s"};
   options.uncertainty_std = {{"advance_m", 3.0}, {"transfer_m", 2.0}};
@@ -88,9 +92,13 @@ TEST(ValidationMetrics, DefaultsPerManoeuvreAndRequestedNamesChecked) {
             (std::vector<std::string>{"advance_m", "transfer_m", "t90_s", "t180_s", "tactical_diameter_m"}));
   EXPECT_EQ(DefaultValidationMetrics(ManoeuvreSpec::Parse("zigzag:10/10")).front(), "overshoots_deg_1");
   EXPECT_TRUE(DefaultValidationMetrics(ManoeuvreSpec::Parse("spiral")).empty());
-  Json c = Json::Object();
-  c.Set("advance_m", 500.0).Set("transfer_m", 200.0).Set("t90_s", 60.0).Set("t180_s", 120.0);
-  c.Set("tactical_diameter_m", 900.0);
+  ManoeuvreCharacteristics c;
+  c.turning.emplace();
+  c.turning->advance = 500.0;
+  c.turning->transfer = 200.0;
+  c.turning->t90 = 60.0;
+  c.turning->t180 = 120.0;
+  c.turning->tactical_diameter = 900.0;
   const ManoeuvreSpec turn = ManoeuvreSpec::Parse("turn:35");
   EXPECT_EQ(ValidationMetrics({}, turn, c, c).size(), 5u);
   EXPECT_EQ(ValidationMetrics({"t90_s"}, turn, c, c), std::vector<std::string>{"t90_s"});

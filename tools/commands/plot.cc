@@ -185,7 +185,7 @@ int RunPlot(const PlotArgs& args) {
     throw InputError(args.run + ": a trajectory plot needs the x_m and y_m columns");
   }
   if (kind == "residuals" && trials.empty()) throw InputError("--kind residuals needs at least one --trial");
-  Json characteristics;
+  ManoeuvreCharacteristics characteristics;
   std::string text;
   const bool want_characteristics =
       spec && length > 0 && kind != "residuals" && TraitsOf(spec->type).has_characteristics;

@@ -39,8 +39,14 @@ std::string WithUnit(double v, const std::string& unit, int significant) {
   return Num(v, significant) + (unit.empty() ? "" : "\xC2\xA0" + Esc(unit));
 }
 
-// The IMO criterion of a metric, if any: its limit from the characteristics' "imo" object.
-std::optional<double> ImoLimit(const Json& characteristics, const std::string& metric, std::string* rule) {
+double Metric(const ManoeuvreCharacteristics& characteristics, const std::string& name) {
+  const std::optional<double> v = FindMetric(characteristics, name);
+  return v ? *v : kNaN;
+}
+
+// The IMO criterion of a metric, if any: its limit from the characteristics' criteria.
+std::optional<double> ImoLimit(const ManoeuvreCharacteristics& characteristics, const std::string& metric,
+                               std::string* rule) {
   static const std::map<std::string, std::string> kCriterion = {{"advance_m", "advance"},
                                                                 {"tactical_diameter_m", "tactical_diameter"},
                                                                 {"overshoots_deg_1", "first_overshoot"},
@@ -48,10 +54,10 @@ std::optional<double> ImoLimit(const Json& characteristics, const std::string& m
                                                                 {"initial_turning_distance_m", "initial_turning_distance"}};
   const auto it = kCriterion.find(metric);
   if (it == kCriterion.end()) return std::nullopt;
-  const Json& c = characteristics["imo"][it->second];
-  if (c.type() != Json::Type::kObject || c["limit"].type() != Json::Type::kNumber) return std::nullopt;
-  if (rule != nullptr) *rule = c["rule"].type() == Json::Type::kString ? c["rule"].AsString() : it->second;
-  return c["limit"].AsNumber();
+  const CriterionCheck* check = characteristics.FindCriterion(it->second);
+  if (check == nullptr) return std::nullopt;
+  if (rule != nullptr) *rule = check->rule;
+  return check->limit;
 }
 
 std::string CriterionLabel(const std::string& key) {
@@ -60,18 +66,16 @@ std::string CriterionLabel(const std::string& key) {
   return s;
 }
 
-void ImoFindings(Context* c, const std::string& what, const Json& characteristics, const std::string& anchor) {
-  const Json& imo = characteristics["imo"];
-  if (imo.type() != Json::Type::kObject) return;
-  for (const auto& [key, crit] : imo.members()) {
-    if (crit["pass"].type() != Json::Type::kBool) continue;
-    const bool pass = crit["pass"].AsBool();
-    const std::string unit = crit["unit"].type() == Json::Type::kString ? crit["unit"].AsString() : "";
+void ImoFindings(Context* c, const std::string& what, const ManoeuvreCharacteristics& characteristics,
+                 const std::string& anchor) {
+  for (const CriterionCheck& crit : characteristics.imo()) {
+    if (!crit.evaluated) continue;
+    const bool pass = crit.pass;
     c->findings.push_back({pass ? "pass" : "fail",
                            html::Badge(pass ? "pass" : "fail", pass ? "IMO pass" : "IMO fail") + " <a href=\"#" +
-                               anchor + "\">" + Esc(what) + "</a>: " + Esc(CriterionLabel(key)) + " " +
-                               WithUnit(JNum(crit, "value"), unit) + (pass ? " \xE2\x89\xA4 " : " &gt; ") +
-                               WithUnit(JNum(crit, "limit"), unit) + " limit"});
+                               anchor + "\">" + Esc(what) + "</a>: " + Esc(CriterionLabel(crit.key)) + " " +
+                               WithUnit(crit.value, crit.unit) + (pass ? " \xE2\x89\xA4 " : " &gt; ") +
+                               WithUnit(crit.limit, crit.unit) + " limit"});
   }
 }
 

@@ -77,12 +77,16 @@ double JNum(const Json& j, const std::string& key);
 std::string Slug(const std::string& text);
 // A value with its unit for prose, e.g. "1029 m".
 std::string WithUnit(double v, const std::string& unit, int significant = 4);
-// The IMO criterion of a metric, if any: its limit from the characteristics' "imo" object.
-std::optional<double> ImoLimit(const Json& characteristics, const std::string& metric, std::string* rule);
+// A metric of the characteristics (the metric table's name, e.g. advance_m), NaN when not reached.
+double Metric(const ManoeuvreCharacteristics& characteristics, const std::string& name);
+// The IMO criterion of a metric, if any: its limit from the characteristics' criteria.
+std::optional<double> ImoLimit(const ManoeuvreCharacteristics& characteristics, const std::string& metric,
+                               std::string* rule);
 // "tactical_diameter" -> "tactical diameter".
 std::string CriterionLabel(const std::string& key);
 // One finding per assessed IMO criterion of `characteristics`.
-void ImoFindings(Context* c, const std::string& what, const Json& characteristics, const std::string& anchor);
+void ImoFindings(Context* c, const std::string& what, const ManoeuvreCharacteristics& characteristics,
+                 const std::string& anchor);
 
 // ---- sections --------------------------------------------------------------------------------
 
@@ -93,7 +97,8 @@ std::string Glance(const Context& c);
 std::string ManoeuvreSection(Context* c);             // report_sections_manoeuvres.cc
 // Track or zigzag figure and the time histories of `series` (the first is the database run).
 std::string ManoeuvreFigures(Context* c, const std::vector<plot::TrackSeries>& series, const ManoeuvreSpec& spec,
-                             const Json& characteristics, const std::string& id, const std::string& what);
+                             const ManoeuvreCharacteristics& characteristics, const std::string& id,
+                             const std::string& what);
 std::string ValidationSection(Context* c);            // report_sections_validation.cc
 std::string FitSection(Context* c);                   // report_sections_fit.cc
 std::string SensitivitySection(Context* c);           // report_sections_sensitivity.cc

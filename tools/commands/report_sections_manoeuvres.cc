@@ -29,7 +29,8 @@ std::vector<plot::TrackSeries> ManoeuvreSeries(const Context& c, const Manoeuvre
   return s;
 }
 
-std::string CharacteristicsTable(const Json& db, const Json* fitted, const std::vector<std::pair<std::string, const Json*>>& trials) {
+std::string CharacteristicsTable(const ManoeuvreCharacteristics& db, const ManoeuvreCharacteristics* fitted,
+                                 const std::vector<std::pair<std::string, const ManoeuvreCharacteristics*>>& trials) {
   std::vector<Cell> header = {"characteristic", "unit", N("database")};
   if (fitted != nullptr) header.insert(header.end(), {N("fitted"), N("change")});
   for (const auto& [label, j] : trials) header.push_back(N("trial " + Esc(label)));
@@ -57,27 +58,27 @@ std::string CharacteristicsTable(const Json& db, const Json* fitted, const std::
   return t.Html();
 }
 
-std::string ImoTable(const Json& db, const Json* fitted) {
-  const Json& imo = db["imo"];
-  if (imo.type() != Json::Type::kObject || imo.members().empty()) return "";
+// A criterion's value, limit or margin, NaN when not evaluated (the limit always has one).
+double Value(const CriterionCheck* c) { return c != nullptr && c->evaluated ? c->value : kNaN; }
+double Margin(const CriterionCheck* c) { return c != nullptr && c->evaluated ? c->margin : kNaN; }
+
+std::string ImoTable(const ManoeuvreCharacteristics& db, const ManoeuvreCharacteristics* fitted) {
+  if (db.imo().empty()) return "";
   std::vector<Cell> header = {"IMO MSC.137(76) criterion", N("database"), N("limit"), N("margin"), "result"};
   if (fitted != nullptr) header.insert(header.end(), {N("fitted"), "result"});
   html::Table t(header);
-  for (const auto& [key, crit] : imo.members()) {
-    const std::string unit = crit["unit"].type() == Json::Type::kString ? crit["unit"].AsString() : "";
-    const bool evaluated = crit["pass"].type() == Json::Type::kBool;
-    std::vector<Cell> row = {Esc(crit["rule"].type() == Json::Type::kString ? crit["rule"].AsString() : CriterionLabel(key)),
-                             N(WithUnit(JNum(crit, "value"), unit)), N(WithUnit(JNum(crit, "limit"), unit)),
-                             N(WithUnit(JNum(crit, "margin"), unit)),
-                             evaluated ? html::Badge(crit["pass"].AsBool() ? "pass" : "fail",
-                                                     crit["pass"].AsBool() ? "pass" : "fail")
-                                       : html::Badge("warn", "not assessable")};
+  auto badge = [](const CriterionCheck* c) {
+    return c != nullptr && c->evaluated ? html::Badge(c->pass ? "pass" : "fail", c->pass ? "pass" : "fail")
+                                        : html::Badge("warn", "not assessable");
+  };
+  for (const CriterionCheck& crit : db.imo()) {
+    const std::string& unit = crit.unit;
+    std::vector<Cell> row = {Esc(crit.rule), N(WithUnit(Value(&crit), unit)), N(WithUnit(crit.limit, unit)),
+                             N(WithUnit(Margin(&crit), unit)), badge(&crit)};
     if (fitted != nullptr) {
-      const Json& f = (*fitted)["imo"][key];
-      const bool fe = f["pass"].type() == Json::Type::kBool;
-      row.push_back(N(WithUnit(JNum(f, "value"), unit)));
-      row.push_back(fe ? html::Badge(f["pass"].AsBool() ? "pass" : "fail", f["pass"].AsBool() ? "pass" : "fail")
-                       : html::Badge("warn", "not assessable"));
+      const CriterionCheck* f = fitted->FindCriterion(crit.key);
+      row.push_back(N(WithUnit(Value(f), unit)));
+      row.push_back(badge(f));
     }
     t.Row(row);
   }
@@ -88,7 +89,8 @@ std::string ImoTable(const Json& db, const Json* fitted) {
 }  // namespace
 
 std::string ManoeuvreFigures(Context* c, const std::vector<plot::TrackSeries>& series, const ManoeuvreSpec& spec,
-                             const Json& characteristics, const std::string& id, const std::string& what) {
+                             const ManoeuvreCharacteristics& characteristics, const std::string& id,
+                             const std::string& what) {
   std::string h;
   const std::string ship = c->ship().name.empty() ? c->ship().id : c->ship().name;
   std::string legend = "blue: database coefficients";
@@ -145,7 +147,7 @@ std::string ManoeuvreSection(Context* c) {
                                                                                       Esc(r.m->run_file) + "</code>") +
          ".</p>\n";
     if (!r.fit_error.empty()) h += "<p class=\"note\">Fitted coefficients: " + Esc(r.fit_error) + "</p>\n";
-    std::vector<std::pair<std::string, const Json*>> trials;
+    std::vector<std::pair<std::string, const ManoeuvreCharacteristics*>> trials;
     for (std::size_t k : r.trials) trials.emplace_back(c->study.trials[k].label, &c->trials[k].measured_c);
     h += ImoTable(r.db_c, r.has_fit ? &r.fit_c : nullptr);
     h += ManoeuvreFigures(c, ManoeuvreSeries(*c, r), r.m->spec, r.db_c, id, what);

@@ -131,26 +131,27 @@ std::string Glance(const Context& c) {
        " passed checks.</p></div>\n";
   // Key numbers of the first turning circle and zigzag.
   for (const ManoeuvreResult& m : c.manoeuvres) {
-    const Json& j = m.db_c;
+    const ManoeuvreCharacteristics& j = m.db_c;
     std::string body;
     if (m.m->spec.type == ManoeuvreType::kTurn) {
-      body = "advance " + WithUnit(JNum(j, "advance_m"), "m") + ", tactical diameter " +
-             WithUnit(JNum(j, "tactical_diameter_m"), "m") + " (" + Num(JNum(j, "tactical_diameter_L"), 3) + " L)";
+      body = "advance " + WithUnit(Metric(j, "advance_m"), "m") + ", tactical diameter " +
+             WithUnit(Metric(j, "tactical_diameter_m"), "m") + " (" + Num(Metric(j, "tactical_diameter_L"), 3) + " L)";
     } else if (m.m->spec.type == ManoeuvreType::kStop) {
-      body = "head reach " + WithUnit(JNum(j, "head_reach_m"), "m") + ", track reach " +
-             WithUnit(JNum(j, "track_reach_m"), "m") + " (" + Num(JNum(j, "track_reach_L"), 3) + " L), stopped in " +
-             WithUnit(JNum(j, "time_to_stop_s"), "s");
+      body = "head reach " + WithUnit(Metric(j, "head_reach_m"), "m") + ", track reach " +
+             WithUnit(Metric(j, "track_reach_m"), "m") + " (" + Num(Metric(j, "track_reach_L"), 3) + " L), stopped in " +
+             WithUnit(Metric(j, "time_to_stop_s"), "s");
     } else if (m.m->spec.type == ManoeuvreType::kZigzag) {
-      const Json& os = j["overshoots_deg"];
       body = "overshoots ";
-      for (std::size_t k = 0; k < os.size() && k < 2; ++k) body += (k ? ", " : "") + WithUnit(os[k].type() == Json::Type::kNumber ? os[k].AsNumber() : kNaN, "\xC2\xB0", 3);
+      for (int k = 1; k <= 2; ++k) {
+        const std::optional<double> os = FindMetric(j, "overshoots_deg_" + std::to_string(k));
+        if (!os) break;
+        body += (k > 1 ? ", " : "") + WithUnit(*os, "\xC2\xB0", 3);
+      }
     } else {
       continue;
     }
     bool pass = true;
-    if (j["imo"].type() == Json::Type::kObject) {
-      for (const auto& [k, crit] : j["imo"].members()) pass = pass && (crit["pass"].type() != Json::Type::kBool || crit["pass"].AsBool());
-    }
+    for (const CriterionCheck& crit : j.imo()) pass = pass && (!crit.evaluated || crit.pass);
     h += "<div class=\"card " + std::string(pass ? "pass" : "fail") + "\"><h4><a href=\"#m-" + Slug(m.m->spec.text) + "\">" +
          Esc(m.m->spec.Describe()) + "</a></h4><p>" + body + "</p><p>" +
          html::Badge(pass ? "pass" : "fail", pass ? "IMO pass" : "IMO fail") + " database coefficients</p></div>\n";

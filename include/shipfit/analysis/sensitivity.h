@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "shipfit/characteristics/characteristics.h"
 #include "shipfit/core/json.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
 #include "shipfit/manoeuvres/simulate.h"
@@ -51,7 +52,7 @@ namespace shipfit {
 
 // ---- characteristic metrics of a simulated manoeuvre (shared with uncertainty.h) -------------
 
-// Whether a key of NumericMetrics() is a characteristic of the ship's behaviour, as opposed to an
+// Whether a metric name (the metric table's, shipfit/characteristics/characteristics.h) is a characteristic of the ship's behaviour, as opposed to an
 // input, bookkeeping or a quality indicator. Not characteristics (docs/sensitivity_uncertainty.md §1):
 //   inputs            length_m, approach_speed_mps, rudder_deg, check_heading_deg, execute_time_s,
 //                     psi0_deg, approach_window_s, initial_speed_mps (= U0 in a simulation),
@@ -62,15 +63,15 @@ namespace shipfit {
 // Any of them can still be asked for by name (SensitivityOptions::metrics).
 bool IsCharacteristicMetric(const std::string& name);
 
-// The numeric metrics of a characteristics JSON (NumericMetrics() keys) in the JSON's own order
-// (advance, transfer, tactical diameter, ... rather than alphabetical), characteristics only.
-std::vector<std::string> CharacteristicMetricNames(const Json& characteristics);
+// The metrics reached (ReportedMetricNames()) in the metric table's order (advance, transfer,
+// tactical diameter, ... rather than alphabetical), characteristics only.
+std::vector<std::string> CharacteristicMetricNames(const ManoeuvreCharacteristics& characteristics);
 
-// The metrics to analyse: `requested` when not empty, else CharacteristicMetricNames(base_json).
+// The metrics to analyse: `requested` when not empty, else CharacteristicMetricNames(base).
 // @throws InputError naming the metric and the manoeuvre for a name that is unknown, not defined
 // for this kind of manoeuvre (e.g. advance_m for a zigzag), or not reached in the base run (e.g.
 // overshoots_deg_9); for a repeated name; and when the manoeuvre has no characteristic at all.
-std::vector<std::string> SelectMetrics(const Json& base_json, const ManoeuvreSpec& spec,
+std::vector<std::string> SelectMetrics(const ManoeuvreCharacteristics& base, const ManoeuvreSpec& spec,
                                        const std::vector<std::string>& requested);
 
 // Simulates `spec` with `parameters` (shipfit's internal convention, model.NumParameters()
@@ -80,7 +81,8 @@ std::vector<std::string> SelectMetrics(const Json& base_json, const ManoeuvreSpe
 // *characteristics may be null.
 // @pre config.IsValid().
 bool SimulateCharacteristics(const Model& model, const ManoeuvreSpec& spec, const SimulationConfig& config,
-                             const std::vector<double>& parameters, Trajectory* run, Json* characteristics,
+                             const std::vector<double>& parameters, Trajectory* run,
+                             ManoeuvreCharacteristics* characteristics,
                              std::string* why);
 
 // As SimulateCharacteristics, then picks `metrics` out of NumericMetrics(). False (with *why) when
@@ -141,7 +143,7 @@ struct SensitivitySummary {
   std::vector<std::string> coefficients;  // in set order
   std::vector<std::string> metrics;
   std::vector<double> base_values;        // one per metric
-  Json base_characteristics;              // the full characteristics JSON of the base run
+  ManoeuvreCharacteristics base_characteristics;  // of the base run (SENS.json: ToJson())
   // Grouped by metric (in `metrics` order), ranked within each metric by |elasticity|, entries
   // without an elasticity last (in set order).
   std::vector<SensitivityEntry> entries;

@@ -81,9 +81,9 @@ CriterionCheck CheckImoFirstOvershoot20(const std::optional<double>& overshoot_d
 
 // {"value": v, "limit": l, "pass": bool, "margin": l - v, "unit": ..., "rule": ...}; value, pass
 // and margin are null (plus "note": "not reached") when the check was not evaluated.
-Json CriterionToJson(const CriterionCheck& check);
+Json ToJson(const CriterionCheck& check);
 // An object keyed by CriterionCheck::key, in order.
-Json CriteriaToJson(const std::vector<CriterionCheck>& checks);
+Json ToJson(const std::vector<CriterionCheck>& checks);
 
 }  // namespace shipfit
 

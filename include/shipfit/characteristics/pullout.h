@@ -65,7 +65,7 @@ void ComputePullOut(const Trajectory& trajectory, const PullOutInput& input, con
                     PullOutCharacteristics* result);
 
 // {"release_time_s", "initial_yaw_rate_degps", "residual_yaw_rate_degps", ...}; docs §6.
-Json PullOutToJson(const PullOutCharacteristics& result);
+Json ToJson(const PullOutCharacteristics& result);
 
 }  // namespace shipfit
 

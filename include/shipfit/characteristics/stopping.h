@@ -16,7 +16,7 @@
 //   StoppingInput in;  in.order_time = 5.0;  in.length = 3.0;  in.approach_speed = 0.3163;
 //   StoppingCharacteristics c;
 //   ComputeStopping(trajectory, in, &c);              // throws InputError
-//   Json j = StoppingToJson(c);                       // head_reach_m, track_reach_m, ...
+//   Json j = ToJson(c);                       // head_reach_m, track_reach_m, ...
 #ifndef SHIPFIT_CHARACTERISTICS_STOPPING_H_
 #define SHIPFIT_CHARACTERISTICS_STOPPING_H_
 
@@ -60,7 +60,7 @@ void ComputeStopping(const Trajectory& trajectory, const StoppingInput& input, S
 
 // {"manoeuvre": "stopping", "head_reach_m", "track_reach_m", "lateral_deviation_m", "time_to_stop_s",
 //  "imo_stopping_pass", ..., "imo": [...]}; values not reached are null.
-Json StoppingToJson(const StoppingCharacteristics& result);
+Json ToJson(const StoppingCharacteristics& result);
 
 }  // namespace shipfit
 

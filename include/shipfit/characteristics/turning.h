@@ -27,7 +27,7 @@
 //   input.side = +1; input.length = 160.0; input.approach_speed = 7.7; input.rudder_deg = 35.0;
 //   TurningCharacteristics result;
 //   ComputeTurning(trajectory, input, TurningOptions{}, &result);      // throws InputError
-//   std::string json = TurningToJson(result).Dump();
+//   std::string json = ToJson(result).Dump();
 //
 // Common mistakes: forgetting that times are relative to the execute; reading steady values from
 // a fallback window without checking steady_window_fallback; a rudder channel in the SNAME
@@ -113,7 +113,7 @@ void ComputeTurning(const Trajectory& trajectory, const TurningInput& input, con
 
 // The JSON summary (keys in docs/characteristics.md §6). Every contract key is always present;
 // quantities not reached are null.
-Json TurningToJson(const TurningCharacteristics& result);
+Json ToJson(const TurningCharacteristics& result);
 
 }  // namespace shipfit
 

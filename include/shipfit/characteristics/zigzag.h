@@ -27,7 +27,7 @@
 //   input.length = 160.0; input.approach_speed = 8.0;
 //   ZigzagCharacteristics result;
 //   ComputeZigzag(trajectory, input, ZigzagOptions{}, &result);          // throws InputError
-//   Json summary = ZigzagToJson(result);
+//   Json summary = ToJson(result);
 //
 // Common mistakes: taking overshoots from zero heading instead of the check heading; using the
 // recorded rudder switch times as executes (a rate-limited rudder reaches its angle later; the
@@ -101,7 +101,7 @@ void ComputeZigzag(const Trajectory& trajectory, const ZigzagInput& input, const
 
 // The JSON summary (keys in docs/characteristics.md §6). Every contract key is always present;
 // quantities not reached are null (scalars) or left out of the arrays.
-Json ZigzagToJson(const ZigzagCharacteristics& result);
+Json ToJson(const ZigzagCharacteristics& result);
 
 }  // namespace shipfit
 

@@ -4,7 +4,7 @@
 //
 //   Trajectory run = ReadTrajectoryCsv("turn35.csv");
 //   std::string text;
-//   Json c = ComputeCharacteristics(run, ManoeuvreSpec::Parse("turn:35"), 160.93, 7.7175, &text);
+//   ManoeuvreCharacteristics c = ComputeCharacteristics(run, ManoeuvreSpec::Parse("turn:35"), 160.93, 7.7175, &text);
 //   TrajectoryPlotOptions o;
 //   o.ship = ShipOutline{160.93, 0.0};          // B = 0: L/7 (documented assumption)
 //   o.characteristics = &c;                     // execute, 90/180 deg points, dimension lines
@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "shipfit/characteristics/characteristics.h"
 #include "shipfit/core/json.h"
 #include "shipfit/plotting/figure.h"
 #include "shipfit/trials/trajectory.h"
@@ -50,7 +51,7 @@ struct TrajectoryPlotOptions {
   std::string subtitle;
   ShipOutline ship;
   double outline_interval_s = 0.0;        // 0: about one outline per 2.5 L of track, a round number of s
-  const Json* characteristics = nullptr;  // of series[0] (ComputeCharacteristics of a turning circle)
+  const ManoeuvreCharacteristics* characteristics = nullptr;  // of series[0] (ComputeCharacteristics of a turning circle)
   bool imo_limits = true;                 // draw the IMO advance and tactical-diameter limits
   int width = 860;
   int height = 780;
@@ -64,7 +65,7 @@ Figure TrajectoryPlot(const std::vector<TrackSeries>& series, const TrajectoryPl
 struct HistoryPlotOptions {
   std::string title;
   std::string subtitle;
-  const Json* characteristics = nullptr;  // of series[0]: execute times marked
+  const ManoeuvreCharacteristics* characteristics = nullptr;  // of series[0]: execute times marked
   int width = 900;
   int panel_height = 150;
 };
@@ -77,7 +78,7 @@ Figure HistoryPlot(const std::vector<TrackSeries>& series, const HistoryPlotOpti
 struct ZigzagPlotOptions {
   std::string title;
   std::string subtitle;
-  const Json* characteristics = nullptr;  // of series[0] (a zigzag): check lines, executes, overshoots
+  const ManoeuvreCharacteristics* characteristics = nullptr;  // of series[0] (a zigzag): check lines, executes, overshoots
   int width = 900;
   int height = 500;
 };

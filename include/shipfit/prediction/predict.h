@@ -6,7 +6,7 @@
 //   std::vector<PredictionTrial> trials = {{"zz.csv", ReadTrajectoryCsv("zz.csv")}};
 //   PredictionSummary summary;
 //   Predict(*model, trials, options, &summary);   // @throws InputError on bad trials or options
-//   WriteFileAtomically("PRED.json", summary.ToJson().Dump());
+//   WriteFileAtomically("PRED.json", ToJson(summary).Dump());
 //   std::printf("%s", summary.Table().c_str());
 #ifndef SHIPFIT_PREDICTION_PREDICT_H_
 #define SHIPFIT_PREDICTION_PREDICT_H_
@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "shipfit/characteristics/characteristics.h"
 #include "shipfit/core/enum_table.h"
 #include "shipfit/core/json.h"
 #include "shipfit/integrators/integrator.h"
@@ -73,21 +74,32 @@ struct WindowPrediction {
   double endpoint_error_m = 0.0;      // |predicted - measured position| at the last sample; NaN if diverged
   double position_rms_m = 0.0;        // over the window; NaN if diverged
   bool diverged = false;
-  Json ToJson() const;
 };
+Json ToJson(const WindowPrediction& window);
 
 // Per horizon, over the windows that did not diverge (NaN when none).
 struct HorizonSummary {
   double horizon = 0.0;
   int windows = 0, diverged = 0;
   double endpoint_mse_m2 = 0.0, endpoint_rms_m = 0.0, median_position_rms_m = 0.0;
-  Json ToJson() const;
 };
+Json ToJson(const HorizonSummary& horizon);
 
 struct PredictionTrial {
   std::string file;  // for messages and the report
   Trajectory trajectory;
 };
+
+// The relative error 100 (predicted - measured) / |measured| of one metric (the metric table's name;
+// a list's own name, overshoots_deg, with one error per entry both reach). An error is nullopt when
+// the measured value is 0 or either is not finite.
+struct CharacteristicError {
+  std::string metric;
+  bool list = false;
+  std::vector<std::optional<double>> percent;  // one entry for a scalar
+};
+// PRED.json's "errors_percent": {"advance_m": 1.2, "overshoots_deg": [3.4, null]}.
+Json ToJson(const std::vector<CharacteristicError>& errors);
 
 struct TrialPrediction {
   std::string file;
@@ -108,10 +120,13 @@ struct TrialPrediction {
   double position_rms_m = 0.0, position_rms_L = 0.0, heading_rms_deg = 0.0;
   double position_rms_before_divergence_m = 0.0;
   int samples_compared = 0;
-  Json characteristics_measured, characteristics_predicted, errors_percent;  // null when not available
+  ManoeuvreCharacteristics characteristics_measured, characteristics_predicted;  // empty when not available
+  // Of every metric both reach, in the metric table's order (settings left out); nullopt when either
+  // characteristics are not available.
+  std::optional<std::vector<CharacteristicError>> errors_percent;
   std::vector<std::string> notes;
-  Json ToJson() const;
 };
+Json ToJson(const TrialPrediction& trial);
 
 struct PredictionSummary {
   std::vector<TrialPrediction> trials;
@@ -120,9 +135,10 @@ struct PredictionSummary {
   // Medians over the trials that did not diverge (NaN when none).
   double median_position_rms_m = 0.0, median_position_rms_L = 0.0, median_heading_rms_deg = 0.0;
   int diverged = 0;
-  Json ToJson() const;      // PRED.json: {"trials": [...], "summary": {...}}
   std::string Table() const;
 };
+// PRED.json: {"trials": [...], "summary": {...}}
+Json ToJson(const PredictionSummary& summary);
 
 // @throws InputError naming the file when there is no trial, a trial has no sample with weight > 0
 // and finite position and heading, no rudder channel, or the model needs an input nobody gives.

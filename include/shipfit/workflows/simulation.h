@@ -15,6 +15,7 @@
 
 #include <string>
 
+#include "shipfit/characteristics/characteristics.h"
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/json.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
@@ -45,6 +46,7 @@ struct ManoeuvreRunOptions {
 struct ManoeuvreRunResult {
   SimulationStatus status;
   Trajectory run;                    // the samples, with the run file's comments
+  ManoeuvreCharacteristics characteristics;  // of the run (before any measurement noise)
   Json summary;                      // RUN.json: characteristics + ship, set, manoeuvre, U0_mps, integrator,
                                      // integrator_steps, status, model_family, rpm_rps
   std::string characteristics_text;  // the readable characteristics block `shipfit simulate` prints

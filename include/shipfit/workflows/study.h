@@ -156,10 +156,10 @@ struct StudyManoeuvreResult {
   const StudyManoeuvre* m = nullptr;  // into the Study given to RunStudy
   double u0 = 0.0;
   Trajectory db_run;                  // database coefficients (or the reused run= file)
-  Json db_c;                          // its characteristics
+  ManoeuvreCharacteristics db_c;      // its characteristics
   bool has_fit = false;
   Trajectory fit_run;                 // fitted coefficients
-  Json fit_c;
+  ManoeuvreCharacteristics fit_c;     // empty without a fitted run
   std::string fit_error;              // why the fitted run failed ("" = it did not)
   std::vector<std::size_t> trials;    // trials of the same manoeuvre
 };
@@ -167,12 +167,12 @@ struct StudyManoeuvreResult {
 struct StudyTrialResult {
   double u0 = 0.0;
   std::string u0_source;              // TrialApproachSpeed()
-  Json measured_c;                    // characteristics of the record
+  ManoeuvreCharacteristics measured_c;  // characteristics of the record
   Trajectory db_run;                  // the trial's manoeuvre simulated with the database coefficients
-  Json db_c;
+  ManoeuvreCharacteristics db_c;
   bool has_fit = false;
   Trajectory fit_run;
-  Json fit_c;
+  ManoeuvreCharacteristics fit_c;
   std::string fit_error;
   bool shown = false;                 // a <manoeuvre> of the same spec draws it
   // Prediction from the trial's measured initial state with its recorded inputs (shipfit predict).
@@ -202,7 +202,7 @@ struct StudyUncertaintyResult {
   UncertaintySummary summary;
   CoefficientDistribution distribution;
   Trajectory nominal_run;             // at the distribution's mean, the model's U0
-  Json nominal_c;
+  ManoeuvreCharacteristics nominal_c;
   std::vector<Trajectory> band_runs;  // the first band_samples draws, re-simulated with every channel
   std::string error;                  // from="fit" without a covariance
 };

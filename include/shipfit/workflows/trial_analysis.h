@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "shipfit/characteristics/characteristics.h"
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/json.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
@@ -52,6 +53,9 @@ struct TrialAnalysis {
   double length = 0.0;       // [m] as used (1 when unknown)
   double speed = 0.0;        // [m/s]
   bool length_known = false; // false: no quantities relative to L and no IMO criteria
+  // Computed with `length`: when it is not known (1), the values relative to L and the IMO criteria
+  // mean nothing (the summary leaves them out).
+  ManoeuvreCharacteristics characteristics;
   Json summary;              // the characteristics with "trial", "manoeuvre", "U0_mps" (and "L_m")
   std::string text;          // the characteristics as text
 };

@@ -9,7 +9,7 @@
 //   options.metrics = {"advance_m", "tactical_diameter_m"};
 //   options.uncertainty_std = ReadUncertaintyStd("uq.json", ship.id, set.name, spec.text);
 //   ValidationSummary summary;
-//   Validate(predicted, measured, options, &summary);   // characteristics JSONs (ComputeCharacteristics)
+//   Validate(predicted, measured, options, &summary);   // ManoeuvreCharacteristics (ComputeCharacteristics)
 //   summary.rows[0].validated; summary.document.Dump();  // VALIDATE.json
 #ifndef SHIPFIT_WORKFLOWS_VALIDATION_H_
 #define SHIPFIT_WORKFLOWS_VALIDATION_H_
@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "shipfit/characteristics/characteristics.h"
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/json.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
@@ -53,7 +54,8 @@ std::vector<std::string> DefaultValidationMetrics(const ManoeuvreSpec& spec);
 // DefaultValidationMetrics(spec), else every metric both characteristics define with a value.
 // @throws InputError naming a requested metric the characteristics do not define.
 std::vector<std::string> ValidationMetrics(const std::vector<std::string>& requested, const ManoeuvreSpec& spec,
-                                           const Json& predicted, const Json& measured);
+                                           const ManoeuvreCharacteristics& predicted,
+                                           const ManoeuvreCharacteristics& measured);
 
 struct ValidationOptions {
   // The characteristics compared, in this order (NumericMetrics names: advance_m, overshoots_deg_1).
@@ -87,10 +89,10 @@ struct ValidationSummary {
   Json document;      // VALIDATE.json (`shipfit validate --summary`)
 };
 
-// Compares `predicted` (S) with `measured` (D), both characteristics JSONs of the same manoeuvre.
+// Compares `predicted` (S) with `measured` (D), both characteristics of the same manoeuvre.
 // A metric absent from either gives a row without E.
-void Validate(const Json& predicted, const Json& measured, const ValidationOptions& options,
-              ValidationSummary* summary);
+void Validate(const ManoeuvreCharacteristics& predicted, const ManoeuvreCharacteristics& measured,
+              const ValidationOptions& options, ValidationSummary* summary);
 
 struct TrialValidationOptions {
   SimulationConfig simulation;                    // integrator and inputs; the approach speed is the trial's

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "shipfit/characteristics/characteristics.h"
 #include "shipfit/coefficients/database.h"
 #include "shipfit/core/json.h"
 #include "shipfit/manoeuvres/inputs.h"
@@ -30,11 +31,9 @@
 namespace shipfit {
 
 // ---------------------------------------------------------------------------------------------
-// Metric names of a characteristics JSON (ComputeCharacteristics), as NumericMetrics() flattens
-// them (arrays: key_1, key_2, ...); `shipfit verify` and `shipfit validate` check --metrics with them.
-
-// Every metric the characteristics define, including those not reached (null), in JSON order.
-std::vector<std::string> DefinedMetricNames(const Json& characteristics);
+// Metric names of the characteristics (the metric table of shipfit/characteristics/characteristics.h:
+// DefinedMetricNames(), lists flattened to key_1, key_2, ...); `shipfit verify` and `shipfit
+// validate` check --metrics with them.
 
 // @throws InputError "metric 'x' is not defined for manoeuvre 'turn:35' (available: ...)" for the
 // first of `names` that is not in `available`.
