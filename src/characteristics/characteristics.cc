@@ -303,7 +303,7 @@ std::optional<double> FindMetric(const ManoeuvreCharacteristics& c, const std::s
 bool KindDefinesMetric(CharacteristicsKind kind, const std::string& name) {
   const std::string list = ListName(name);
   for (const MetricDefinition& row : MetricTable(kind)) {
-    if (row.value != nullptr ? name == row.name : list == row.name) return true;
+    if (name == row.name || (row.values != nullptr && list == row.name)) return true;
   }
   return false;
 }

@@ -120,7 +120,7 @@ std::vector<std::string> ReportedMetricNames(const ManoeuvreCharacteristics& cha
 std::vector<std::string> DefinedMetricNames(const ManoeuvreCharacteristics& characteristics);
 // The value of a metric (name_k for a list entry), nullopt when not defined or not reached.
 std::optional<double> FindMetric(const ManoeuvreCharacteristics& characteristics, const std::string& name);
-// Whether the kind has the metric `name` (a scalar row, or an entry name_k of a list row).
+// Whether the kind has the metric `name` (a row's name, or an entry name_k of a list row).
 bool KindDefinesMetric(CharacteristicsKind kind, const std::string& name);
 
 // ---- JSON at the edges ---------------------------------------------------------------------------
