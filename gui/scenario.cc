@@ -235,18 +235,18 @@ std::string DragReport::Describe() const {
   return buf;
 }
 
-Json DragReport::ToJson() const {
+Json ToJson(const DragReport& d) {
   return Json::Object()
-      .Set("coefficient", coefficient)
-      .Set("frames", frames)
-      .Set("frame_mean_ms", mean_ms)
-      .Set("frame_p95_ms", p95_ms)
-      .Set("frame_max_ms", max_ms)
-      .Set("simulation_mean_ms", simulation_mean_ms)
-      .Set("simulation_max_ms", simulation_max_ms)
-      .Set("build_mean_ms", build_mean_ms)
-      .Set("render_mean_ms", render_mean_ms)
-      .Set("present_mean_ms", present_mean_ms);
+      .Set("coefficient", d.coefficient)
+      .Set("frames", d.frames)
+      .Set("frame_mean_ms", d.mean_ms)
+      .Set("frame_p95_ms", d.p95_ms)
+      .Set("frame_max_ms", d.max_ms)
+      .Set("simulation_mean_ms", d.simulation_mean_ms)
+      .Set("simulation_max_ms", d.simulation_max_ms)
+      .Set("build_mean_ms", d.build_mean_ms)
+      .Set("render_mean_ms", d.render_mean_ms)
+      .Set("present_mean_ms", d.present_mean_ms);
 }
 
 // ---- ScenarioRunner -----------------------------------------------------------------------------
@@ -653,7 +653,7 @@ Json ScenarioRunner::Sidecar(Session* session, const std::string& image, int wid
   j.Set("plots", plots);
 
   Json drag = Json::Array();
-  for (const DragReport& d : drags) drag.Push(d.ToJson());
+  for (const DragReport& d : drags) drag.Push(ToJson(d));
   j.Set("drags", drag);
 
   if (session->fit_outcome && session->fit_outcome->ok) {

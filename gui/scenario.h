@@ -68,8 +68,8 @@ struct DragReport {
   double simulation_mean_ms = 0.0, simulation_max_ms = 0.0;
   double build_mean_ms = 0.0, render_mean_ms = 0.0, present_mean_ms = 0.0;
   std::string Describe() const;
-  Json ToJson() const;
 };
+Json ToJson(const DragReport& report);
 
 class ScenarioRunner {
  public:

@@ -418,7 +418,7 @@ bool AssessSteps(double h1, double h2, double h3, double s1, double s2, double s
   return AssessConvergence(s1, s2, s3, h2 / h1, h3 / h2, options, study);
 }
 
-Json ConvergenceStudyToJson(const ConvergenceStudy& s) {
+Json ToJson(const ConvergenceStudy& s) {
   Json j = Json::Object();
   j.Set("fine", NumberOrNull(s.fine));
   j.Set("medium", NumberOrNull(s.medium));

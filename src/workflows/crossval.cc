@@ -142,9 +142,9 @@ bool CrossValidationOptions::IsValid(std::string* why) const {
   return prediction.IsValid(why);
 }
 
-Json FoldResult::ToJson() const {
+Json ToJson(const FoldResult& fold) {
   Json coefficients = Json::Array();
-  for (const FittedCoefficient& f : fitted) {
+  for (const FittedCoefficient& f : fold.fitted) {
     coefficients.Push(Json::Object()
                           .Set("name", f.name)
                           .Set("start", f.start)
@@ -153,24 +153,24 @@ Json FoldResult::ToJson() const {
                           .Set("at_bound", f.at_bound));
   }
   return Json::Object()
-      .Set("fold", fold)
-      .Set("held_out", Strings(held_out))
-      .Set("trained", Strings(trained))
-      .Set("converged", converged)
-      .Set("message", message)
-      .Set("free", Strings(free))
-      .Set("at_bound", Strings(at_bound))
-      .Set("out_of_range", Strings(out_of_range))
+      .Set("fold", fold.fold)
+      .Set("held_out", Strings(fold.held_out))
+      .Set("trained", Strings(fold.trained))
+      .Set("converged", fold.converged)
+      .Set("message", fold.message)
+      .Set("free", Strings(fold.free))
+      .Set("at_bound", Strings(fold.at_bound))
+      .Set("out_of_range", Strings(fold.out_of_range))
       .Set("coefficients", coefficients)
-      .Set("start", Horizons(start))
-      .Set("fitted", Horizons(after));
+      .Set("start", Horizons(fold.start))
+      .Set("fitted", Horizons(fold.after));
 }
 
-Json CrossValidationResult::ToJson() const {
+Json ToJson(const CrossValidationResult& r) {
   Json folds_json = Json::Array();
   std::map<std::string, int> selected;
-  for (const FoldResult& f : folds) {
-    folds_json.Push(f.ToJson());
+  for (const FoldResult& f : r.folds) {
+    folds_json.Push(ToJson(f));
     for (const std::string& n : f.free) ++selected[n];
   }
   // How often each coefficient was fitted, and those fitted in every fold.
@@ -178,17 +178,17 @@ Json CrossValidationResult::ToJson() const {
   Json in_all = Json::Array();
   for (const auto& [name, count] : selected) {
     frequency.Set(name, count);
-    if (count == static_cast<int>(folds.size())) in_all.Push(name);
+    if (count == static_cast<int>(r.folds.size())) in_all.Push(name);
   }
   return Json::Object()
       .Set("folds", folds_json)
-      .Set("start", Horizons(start))
-      .Set("fitted", Horizons(after))
-      .Set("verdict_horizon_s", verdict_horizon)
-      .Set("folds_improved", folds_improved)
-      .Set("improves", improves)
+      .Set("start", Horizons(r.start))
+      .Set("fitted", Horizons(r.after))
+      .Set("verdict_horizon_s", r.verdict_horizon)
+      .Set("folds_improved", r.folds_improved)
+      .Set("improves", r.improves)
       .Set("subsets", Json::Object().Set("frequency", frequency).Set("in_every_fold", in_all))
-      .Set("verdict", verdict);
+      .Set("verdict", r.verdict);
 }
 
 std::string CrossValidationResult::Table() const {

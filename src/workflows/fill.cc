@@ -41,10 +41,10 @@ void RunFillWorkflow(const Database& database, const std::string& ship_id, const
   Ship& ship = result->database.FindShip(ship_id);
   FillShip(options, &ship, &result->summary);
   result->report = result->summary.FullReport();
-  result->document = FillSummaryToJson(result->summary);
+  result->document = ToJson(result->summary);
 }
 
-Json FillSummaryToJson(const FillSummary& summary) {
+Json ToJson(const FillSummary& summary) {
   const auto names = [](const std::vector<std::string>& list) {
     Json array = Json::Array();
     for (const std::string& name : list) array.Push(name);

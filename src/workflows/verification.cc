@@ -139,7 +139,7 @@ Json AssessMetric(const std::array<StepRun, 3>& runs, const std::array<double, 3
   options.formal_order = kRk4FormalOrder;
   ConvergenceStudy study;
   AssessSteps(h[0], h[1], h[2], *s[0], *s[1], *s[2], options, &study);
-  Json entry = ConvergenceStudyToJson(study);
+  Json entry = ToJson(study);
   entry.Set("values", values);
   std::snprintf(line, sizeof(line), "  %-30s %14.8g %14.8g %14.8g %9s %-15s %7s %14s %10s %10s\n", name.c_str(), *s[0],
                 *s[1], *s[2], Cell(study.convergence_ratio, "%.4g").c_str(),
@@ -257,7 +257,7 @@ void RunThreeSolutionStudy(const ThreeSolutions& solutions, const ConvergenceOpt
   *result = ThreeSolutionResult();
   AssessConvergence(solutions.fine, solutions.medium, solutions.coarse, solutions.r21, solutions.r32, options,
                     &result->study);
-  result->document = ConvergenceStudyToJson(result->study);
+  result->document = ToJson(result->study);
   result->report = result->study.FullReport();
 }
 

@@ -124,7 +124,7 @@ TEST(CelikT1, MatchesPublishedAndDoublePrecisionValues) {
   EXPECT_NEAR(s.convergence_ratio, 0.834862, kSixDecimals);
 
   // The JSON percent keys are 100 times the fractions.
-  const Json j = ConvergenceStudyToJson(s);
+  const Json j = ToJson(s);
   EXPECT_EQ(j["convergence"].AsString(), "monotonic");
   EXPECT_DOUBLE_EQ(j["p"].AsNumber(), s.p);
   EXPECT_DOUBLE_EQ(j["extrapolated"].AsNumber(), s.extrapolated);
@@ -174,7 +174,7 @@ TEST(RoacheT2, FineAndCoarseGciOfBothPairs) {
   EXPECT_NEAR(s.asymptotic_ratio, 1.002024, kSixDecimals);
   EXPECT_NEAR(s.asymptotic_ratio, 0.970500 / 0.968540, 1e-13);
 
-  const Json j = ConvergenceStudyToJson(s);
+  const Json j = ToJson(s);
   EXPECT_NEAR(j["gci_fine_percent"].AsNumber(), 0.1031, 5e-5);
   EXPECT_NEAR(j["gci_medium_percent"].AsNumber(), 0.3562, 5e-5);
   EXPECT_DOUBLE_EQ(j["gci_medium_percent"].AsNumber(), 100.0 * s.gci_medium32);
@@ -213,7 +213,7 @@ TEST(IttcT3, CorrectionFactorAndFactorOfSafety) {
   EXPECT_NEAR(s.u_correction_factor, (2.0 * 9.0 / 49.0 + 1.0) * std::fabs(delta), 1e-15);
   EXPECT_NEAR(s.u_c_correction_factor, (2.4 * 81.0 / 2401.0 + 0.1) * std::fabs(delta), 1e-15);
 
-  const Json j = ConvergenceStudyToJson(s);
+  const Json j = ToJson(s);
   EXPECT_DOUBLE_EQ(j["richardson_error"].AsNumber(), s.richardson_error);
   EXPECT_DOUBLE_EQ(j["corrected"].AsNumber(), s.corrected);
   EXPECT_DOUBLE_EQ(j["U_correction_factor"].AsNumber(), s.u_correction_factor);
@@ -249,7 +249,7 @@ TEST(ClosedFormT4, QuadraticGivesExactOrderLimitAndGci) {
   EXPECT_NEAR(s.e_a21, 1.5, 1e-15);
   EXPECT_NEAR(s.gci_fine21, 0.625, 1e-15);
   EXPECT_NEAR(s.e_ext21, 1.0, 1e-15);
-  const Json j = ConvergenceStudyToJson(s);
+  const Json j = ToJson(s);
   EXPECT_NEAR(j["e_a_percent"].AsNumber(), 150.0, 1e-13);
   EXPECT_NEAR(j["gci_fine_percent"].AsNumber(), 62.5, 1e-13);
   EXPECT_NEAR(j["e_ext_percent"].AsNumber(), 100.0, 1e-13);
@@ -258,8 +258,8 @@ TEST(ClosedFormT4, QuadraticGivesExactOrderLimitAndGci) {
   fs3.safety_factor = 3.0;
   const ConvergenceStudy t = Assess(2.0, 5.0, 17.0, 2.0, 2.0, fs3);
   EXPECT_NEAR(t.gci_fine21, 1.5, 1e-15);
-  EXPECT_NEAR(ConvergenceStudyToJson(t)["gci_fine_percent"].AsNumber(), 150.0, 1e-13);
-  EXPECT_DOUBLE_EQ(ConvergenceStudyToJson(t)["fs"].AsNumber(), 3.0);
+  EXPECT_NEAR(ToJson(t)["gci_fine_percent"].AsNumber(), 150.0, 1e-13);
+  EXPECT_DOUBLE_EQ(ToJson(t)["fs"].AsNumber(), 3.0);
 }
 
 // Checks that φ = T + C·h^p at h1 = 1, r21·h1, r32·r21·h1 returns p and T.
@@ -335,7 +335,7 @@ TEST(ExactModel, NoPositiveOrderIsReportedNotGuessed) {
   EXPECT_FALSE(s.HasEstimate());
   ExpectNoMonotonicQuantities(s);
   EXPECT_NE(s.message.find("no positive observed order"), std::string::npos) << s.message;
-  const Json j = ConvergenceStudyToJson(s);
+  const Json j = ToJson(s);
   EXPECT_EQ(j["convergence"].AsString(), "monotonic");
   EXPECT_TRUE(j["p"].IsNull());
   EXPECT_TRUE(j["gci_fine_percent"].IsNull());
@@ -351,7 +351,7 @@ TEST(ClassificationT5, OscillatoryConvergenceUsesHalfRange) {
   EXPECT_NEAR(s.u_oscillatory, 0.075, 1e-15);
   EXPECT_TRUE(s.message.empty()) << s.message;
   ExpectNoMonotonicQuantities(s);
-  const Json j = ConvergenceStudyToJson(s);
+  const Json j = ToJson(s);
   EXPECT_EQ(j["convergence"].AsString(), "oscillatory");
   EXPECT_NEAR(j["U_oscillatory"].AsNumber(), 0.075, 1e-15);
   EXPECT_TRUE(j["divergence"].IsNull());
@@ -371,7 +371,7 @@ TEST(ClassificationT5, OscillatoryDivergence) {
   ExpectNoMonotonicQuantities(s);
   EXPECT_TRUE(std::isnan(s.u_oscillatory));
   EXPECT_NE(s.message.find("oscillatory divergence"), std::string::npos) << s.message;
-  const Json j = ConvergenceStudyToJson(s);
+  const Json j = ToJson(s);
   EXPECT_EQ(j["convergence"].AsString(), "divergent");
   EXPECT_EQ(j["divergence"].AsString(), "oscillatory");
   EXPECT_TRUE(j["U_oscillatory"].IsNull());
@@ -384,7 +384,7 @@ TEST(ClassificationT5, MonotonicDivergence) {
   EXPECT_FALSE(s.oscillatory_divergence);
   EXPECT_NEAR(s.convergence_ratio, 2.0, 1e-12);
   ExpectNoMonotonicQuantities(s);
-  const Json j = ConvergenceStudyToJson(s);
+  const Json j = ToJson(s);
   EXPECT_EQ(j["convergence"].AsString(), "divergent");
   EXPECT_EQ(j["divergence"].AsString(), "monotonic");
   EXPECT_TRUE(j["p"].IsNull());
@@ -413,7 +413,7 @@ TEST(ClassificationT5, DegenerateCasesAreNotAssessable) {
     ExpectNoMonotonicQuantities(s);
     EXPECT_TRUE(std::isnan(s.u_oscillatory));
     EXPECT_NE(s.message.find(c.note), std::string::npos) << s.message;
-    const Json j = ConvergenceStudyToJson(s);
+    const Json j = ToJson(s);
     EXPECT_EQ(j["convergence"].AsString(), "not_assessable");
     if (c.has_ratio) {
       EXPECT_EQ(j["R"].AsNumber(), c.ratio);
@@ -436,7 +436,7 @@ TEST(Convergence, ZeroFineSolutionKeepsAbsoluteEstimates) {
   EXPECT_NEAR(s.u_gci, 1.25 * 0.25 / 3.0, 1e-15);
   EXPECT_NEAR(s.gci_medium32, 1.25 * 4.0 / 3.0, 1e-14);
   EXPECT_NE(s.message.find("S1 = 0"), std::string::npos) << s.message;
-  EXPECT_TRUE(ConvergenceStudyToJson(s)["gci_fine_percent"].IsNull());
+  EXPECT_TRUE(ToJson(s)["gci_fine_percent"].IsNull());
 }
 
 TEST(Convergence, BadInputThrowsInputError) {
@@ -497,12 +497,12 @@ TEST(AssessSteps, MatchesAssessConvergenceWithTheStepRatios) {
   AssessConvergence(0.970500, 0.968540, 0.961780, 2.0, 2.0, ConvergenceOptions(), &from_ratios);
   EXPECT_EQ(from_steps.r21, 2.0);
   EXPECT_EQ(from_steps.r32, 2.0);
-  EXPECT_EQ(ConvergenceStudyToJson(from_steps).Dump(), ConvergenceStudyToJson(from_ratios).Dump());
+  EXPECT_EQ(ToJson(from_steps).Dump(), ToJson(from_ratios).Dump());
 }
 
 TEST(ConvergenceStudyToJson, HasTheDocumentedKeysAndRoundTrips) {
   const ConvergenceStudy s = Assess(0.970500, 0.968540, 0.961780, 2.0, 2.0);
-  const Json j = ConvergenceStudyToJson(s);
+  const Json j = ToJson(s);
   for (const char* key : {"fine",
                           "medium",
                           "coarse",

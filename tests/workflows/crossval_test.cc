@@ -55,7 +55,7 @@ TEST(CrossValidation, EveryFoldImprovesAStartOffTheTruth) {
   EXPECT_EQ(cv.folds_improved, 3);
   EXPECT_TRUE(cv.improves);
   EXPECT_NE(cv.verdict.find("improves the held-out 30 s endpoint MSE"), std::string::npos) << cv.verdict;
-  const Json j = cv.ToJson();
+  const Json j = ToJson(cv);
   EXPECT_EQ(j["folds"].size(), 3u);
   EXPECT_EQ(j["subsets"]["in_every_fold"].size(), 2u);
 

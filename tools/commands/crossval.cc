@@ -52,7 +52,7 @@ int RunCrossval(const CrossvalArgs& args) {
   for (const std::string& f : args.trials) trials.push_back({f, ReadTrajectoryCsv(f)});
   CrossValidationResult result;
   RunCrossValidation(db, ship.id, set.name, trials, options, &result);
-  WriteFileAtomically(args.cv_report, result.ToJson().Dump());
+  WriteFileAtomically(args.cv_report, ToJson(result).Dump());
   std::printf("%s", result.Table().c_str());
   std::printf("-> %s\n", args.cv_report.c_str());
   return EXIT_SUCCESS;

@@ -4,7 +4,7 @@
 //   shipfit gci --fine 0.970500 --medium 0.968540 --coarse 0.961780 --r21 2 --r32 2
 //               [--fs 1.25] [--formal-order 4] [--summary GCI.json]
 //
-// Prints a table to stdout and, with --summary, writes ConvergenceStudyToJson() atomically.
+// Prints a table to stdout and, with --summary, writes ToJson() atomically.
 // Divergent or not-assessable solutions are a result, not an error: the exit code is
 // EXIT_SUCCESS and the JSON says so. Bad input (a ratio <= 1, a non-finite value, Fs < 1) prints
 // "shipfit gci: error: <message>" to stderr, writes nothing and returns EXIT_FAILURE.

@@ -1,5 +1,5 @@
-// Metric names shared by `shipfit verify` and `shipfit validate`: the scalar characteristics of a
-// characteristics JSON (ComputeCharacteristics), in the JSON's order, with numeric arrays
+// Metric names shared by `shipfit verify` and `shipfit validate`: the rows of the metric table of the
+// typed characteristics (shipfit/characteristics/characteristics.h), in its order, with lists
 // flattened to key_1, key_2, ... as NumericMetrics() does.
 #ifndef SHIPFIT_TOOLS_COMMANDS_METRIC_NAMES_H_
 #define SHIPFIT_TOOLS_COMMANDS_METRIC_NAMES_H_
@@ -15,7 +15,7 @@
 
 namespace shipfit::tools {
 
-// Every metric the characteristics define, including those not reached (null), in JSON order;
+// Every metric the characteristics define, including those not reached, in the table's order;
 // and the check of --metrics against them (shipfit/workflows/verification.h).
 using shipfit::CheckMetricsDefined;
 using shipfit::DefinedMetricNames;

@@ -21,7 +21,7 @@
 //   if (shipfit::AssessConvergence(0.970500, 0.968540, 0.961780, 2.0, 2.0, options, &study)) {
 //     // study.p = 1.786170, study.extrapolated = 0.971300, study.gci_fine21 = 0.001031
 //   }
-//   std::string text = shipfit::ConvergenceStudyToJson(study).Dump();
+//   std::string text = shipfit::ToJson(study).Dump();
 //
 // Common mistakes:
 //  - Passing the solutions coarse first. The fine solution (smallest step) is S1, and the
@@ -182,7 +182,7 @@ bool AssessSteps(double h1, double h2, double h3, double s1, double s2, double s
 // The study as a JSON object (docs/verification.md lists the keys). `convergence` is
 // "monotonic", "oscillatory", "divergent" or "not_assessable"; relative quantities are written
 // in percent (keys ending in _percent); absent quantities are null.
-Json ConvergenceStudyToJson(const ConvergenceStudy& study);
+Json ToJson(const ConvergenceStudy& study);
 
 }  // namespace shipfit
 

@@ -10,7 +10,7 @@
 //   CrossValidationResult cv;
 //   RunCrossValidation(db, "kvlcc2-7m-start", "", trials, options, &cv);
 //   std::puts(cv.verdict.c_str());             // "the fit improves the held-out 60 s endpoint MSE ..."
-//   WriteFileAtomically("CV.json", cv.ToJson().Dump());
+//   WriteFileAtomically("CV.json", ToJson(cv).Dump());
 #ifndef SHIPFIT_WORKFLOWS_CROSSVAL_H_
 #define SHIPFIT_WORKFLOWS_CROSSVAL_H_
 
@@ -42,8 +42,8 @@ struct FoldResult {
   std::vector<std::string> out_of_range;       // fitted outside their physical range (possible with --no-default-bounds)
   std::vector<FittedCoefficient> fitted;
   std::vector<HorizonSummary> start, after;    // held-out windows per horizon: start model, fitted model
-  Json ToJson() const;
 };
+Json ToJson(const FoldResult& fold);
 
 struct CrossValidationResult {
   std::vector<FoldResult> folds;
@@ -52,9 +52,10 @@ struct CrossValidationResult {
   int folds_improved = 0;                    // folds whose fitted endpoint MSE at that horizon is below the start's
   bool improves = false;  // pooled fitted MSE below the start's, no more diverged windows, nothing out of range
   std::string verdict;
-  Json ToJson() const;                       // CV.json
   std::string Table() const;
 };
+// CV.json
+Json ToJson(const CrossValidationResult& result);
 
 // @throws InputError for bad options or fewer than two trials (each fold's own errors are reported in it).
 void RunCrossValidation(const Database& database, const std::string& ship_id, const std::string& set_name,

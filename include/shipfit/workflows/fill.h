@@ -32,7 +32,7 @@ struct FillWorkflowResult {
   FillSummary summary;
   Database database;   // the input database with the ship filled
   std::string report;  // summary.FullReport(), what `shipfit fill` prints
-  Json document;       // FillSummaryToJson(summary)
+  Json document;       // ToJson(summary)
 };
 
 // Fills ship `ship_id` ("" = the first ship) of a copy of `database`. Nothing is written to disk.
@@ -42,7 +42,7 @@ void RunFillWorkflow(const Database& database, const std::string& ship_id, const
 
 // {"method", "ship", "set", "created_set", "filled": [{"name", "particular", "value", "text",
 // "source", "note"}], "kept", "not_requested", "still_missing", "warnings", "notes"}.
-Json FillSummaryToJson(const FillSummary& summary);
+Json ToJson(const FillSummary& summary);
 
 }  // namespace shipfit
 

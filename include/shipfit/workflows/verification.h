@@ -90,7 +90,7 @@ struct ThreeSolutions {
 
 struct ThreeSolutionResult {
   ConvergenceStudy study;
-  Json document;       // GCI.json: ConvergenceStudyToJson(study)
+  Json document;       // GCI.json: ToJson(study)
   std::string report;  // study.FullReport(), what `shipfit gci` prints
 };
 
