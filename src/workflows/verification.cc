@@ -25,7 +25,7 @@ constexpr double kMaxStep = 10.0;
 struct StepRun {
   double step = 0.0;
   long rk4_steps = 0;
-  Json characteristics;
+  ManoeuvreCharacteristics characteristics;
   std::map<std::string, double> metrics;
 };
 
@@ -139,7 +139,7 @@ Json AssessMetric(const std::array<StepRun, 3>& runs, const std::array<double, 3
   options.formal_order = kRk4FormalOrder;
   ConvergenceStudy study;
   AssessSteps(h[0], h[1], h[2], *s[0], *s[1], *s[2], options, &study);
-  Json entry = ConvergenceStudyToJson(study);
+  Json entry = ToJson(study);
   entry.Set("values", values);
   std::snprintf(line, sizeof(line), "  %-30s %14.8g %14.8g %14.8g %9s %-15s %7s %14s %10s %10s\n", name.c_str(), *s[0],
                 *s[1], *s[2], Cell(study.convergence_ratio, "%.4g").c_str(),
@@ -169,22 +169,6 @@ std::vector<std::string> StepNotes(const Model& model, const ManoeuvreSpec& spec
 }
 
 }  // namespace
-
-std::vector<std::string> DefinedMetricNames(const Json& characteristics) {
-  std::vector<std::string> names;
-  for (const auto& [key, value] : characteristics.members()) {
-    if (value.type() == Json::Type::kNumber || value.IsNull()) {
-      names.push_back(key);
-    } else if (value.type() == Json::Type::kArray) {
-      for (std::size_t i = 0; i < value.size(); ++i) {
-        if (value[i].type() == Json::Type::kNumber || value[i].IsNull()) {
-          names.push_back(key + "_" + std::to_string(i + 1));
-        }
-      }
-    }
-  }
-  return names;
-}
 
 void CheckMetricsDefined(const std::vector<std::string>& names, const std::vector<std::string>& available,
                          const ManoeuvreSpec& spec) {
@@ -273,7 +257,7 @@ void RunThreeSolutionStudy(const ThreeSolutions& solutions, const ConvergenceOpt
   *result = ThreeSolutionResult();
   AssessConvergence(solutions.fine, solutions.medium, solutions.coarse, solutions.r21, solutions.r32, options,
                     &result->study);
-  result->document = ConvergenceStudyToJson(result->study);
+  result->document = ToJson(result->study);
   result->report = result->study.FullReport();
 }
 
