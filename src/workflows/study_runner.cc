@@ -373,7 +373,7 @@ void RunCrossval(const Run& run, const StudyCrossval& a) {
     throw InputError(s.Where(a.line, std::string("<crossval>: ") + e.what()));
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.data = cv.ToJson();
+  r.data = ToJson(cv);
   r.computed = true;
   c->crossval = std::move(r);
 }
