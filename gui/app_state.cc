@@ -532,13 +532,14 @@ void AppState::BuildModel() {
   try {
     ModelOptions options;
     options.drift_correction = settings_.drift_correction;
-    if (settings_.equations == EquationSet::kLinearTerms && FamilyOf(cs->model) == Family::kAbkowitz) {
+    const char* linear_model = cs->family().LinearModel();  // the family's linear-terms-only variant
+    if (settings_.equations == EquationSet::kLinearTerms && linear_model != nullptr) {
       CoefficientSet linear = *cs;
       linear.coefficients.clear();
       for (const Coefficient& c : cs->coefficients) {
         if (c.term.IsLinear()) linear.coefficients.push_back(c);
       }
-      linear.model = ModelKind::kLinear;
+      linear.model = linear_model;
       model_ = shipfit::BuildModel(*s, linear, options);
     } else {
       model_ = shipfit::BuildModel(*s, *cs, options);

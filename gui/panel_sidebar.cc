@@ -61,7 +61,7 @@ void DrawDatabase(Session* s) {
   const CoefficientSet* set = state.set();
   if (ship != nullptr && ImGui::BeginCombo("set", set != nullptr ? set->name.c_str() : "")) {
     for (const CoefficientSet& candidate : ship->sets) {
-      const std::string label = candidate.name + "  (" + EnumToString(kModelKindTable, candidate.model) + ", " +
+      const std::string label = candidate.name + "  (" + candidate.model + ", " +
                                 std::to_string(candidate.coefficients.size()) + ")";
       if (ImGui::Selectable(label.c_str(), set != nullptr && candidate.name == set->name)) {
         state.SelectSet(candidate.name);
@@ -120,7 +120,7 @@ void DrawModel(Session* s) {
   AppState& state = s->state;
   const SimulationSettings& settings = state.settings();
   const CoefficientSet* set = state.set();
-  const bool linear_set = set != nullptr && set->model == ModelKind::kLinear;
+  const bool linear_set = set != nullptr && set->LinearTermsOnly();
   int equations = settings.equations == EquationSet::kSet ? 0 : 1;
   if (ImGui::RadioButton(linear_set ? "whole set (linear)" : "non-linear set", &equations, 0)) {
     state.SetEquations(EquationSet::kSet);

@@ -696,7 +696,7 @@ PYBIND11_MODULE(_shipfit, m) {
 
   py::class_<CoefficientSet>(m, "CoefficientSet", "A named coefficient set of a ship.")
       .def_readonly("name", &CoefficientSet::name)
-      .def_property_readonly("model", [](const CoefficientSet& s) { return Name(kModelKindTable, s.model); },
+      .def_property_readonly("model", [](const CoefficientSet& s) { return s.model; },
                              "'linear', 'nonlinear' (Abkowitz) or 'mmg'.")
       .def_property_readonly("normalisation",
                              [](const CoefficientSet& s) { return Name(kSpeedNormalisationTable, s.normalisation); })
@@ -723,7 +723,7 @@ PYBIND11_MODULE(_shipfit, m) {
       .def("__contains__", [](const CoefficientSet& s, const std::string& name) { return s.Find(name) != nullptr; })
       .def("__len__", [](const CoefficientSet& s) { return s.coefficients.size(); })
       .def("__repr__", [](const CoefficientSet& s) {
-        return "<CoefficientSet '" + s.name + "' " + Name(kModelKindTable, s.model) + ", " +
+        return "<CoefficientSet '" + s.name + "' " + s.model + ", " +
                std::to_string(s.coefficients.size()) + " coefficients>";
       });
 

@@ -31,6 +31,19 @@ std::vector<std::string> CoefficientSet::Names() const {
   return names;
 }
 
+const FamilyTraits& CoefficientSet::family() const {
+  const FamilyTraits* traits = FindFamilyOfModel(model);
+  if (traits == nullptr) {
+    throw InputError("set '" + name + "': attribute model='" + model + "' is not " + ModelAttributeChoices());
+  }
+  return *traits;
+}
+
+bool CoefficientSet::LinearTermsOnly() const {
+  const ModelAttribute* attribute = family().FindModel(model);
+  return attribute != nullptr && attribute->linear_terms_only;
+}
+
 const std::vector<ParticularInfo>& Ship::KnownParticulars() {
   static const std::vector<ParticularInfo> known = {
       {"L", "m", "length between perpendiculars"},
@@ -314,14 +327,14 @@ class Reader {
     return value;
   }
 
-  Coefficient ReadCoefficient(const XMLElement* e, Family family) const {
+  Coefficient ReadCoefficient(const XMLElement* e, const FamilyTraits& family) const {
     CheckAttributes(e, {"name", "value", "std_error", "provenance", "source", "date"});
     Coefficient c;
     c.name = Required(e, "name");
     c.line = e->GetLineNum();
     std::string why;
     if (!AcceptsCoefficient(family, c.name, &why)) Fail(e, "unknown coefficient name: " + why);
-    if (TraitsOf(family).abkowitz_terms && !IsWindCoefficient(c.name)) ParseTermName(c.name, &c.term, &why);
+    if (family.abkowitz_terms && !IsWindCoefficient(c.name)) ParseTermName(c.name, &c.term, &why);
     c.quantity = Number(e, "value", "coefficient " + c.name);
     if (e->Attribute("std_error") != nullptr) {
       c.std_error = Number(e, "std_error", "coefficient " + c.name + " std_error");
@@ -339,11 +352,10 @@ class Reader {
     CoefficientSet set;
     set.line = e->GetLineNum();
     set.name = Required(e, "name");
-    set.model = Enum(e, "model", kModelKindTable,
-                     "linear or nonlinear (the Abkowitz family), mmg (the MMG family) or mmg-harbour (the harbour "
-                     "family)");
-    const Family family = FamilyOf(set.model);
-    const FamilyTraits& traits = TraitsOf(family);
+    set.model = Required(e, "model");
+    const FamilyTraits* found = FindFamilyOfModel(set.model);
+    if (found == nullptr) Fail(e, "attribute model='" + set.model + "' is not " + ModelAttributeChoices());
+    const FamilyTraits& traits = *found;
     if (traits.abkowitz_terms) {
       set.normalisation = Enum(e, "normalisation", kSpeedNormalisationTable);
       set.rigid_body = Enum(e, "rigid_body", kRigidBodyTermsTable);
@@ -352,12 +364,12 @@ class Reader {
       // MMG: the prime system is fixed (docs/mmg.md) and the rudder is starboard positive.
       for (const char* a : {"normalisation", "rigid_body"}) {
         if (e->Attribute(a) != nullptr) {
-          Fail(e, std::string("attribute ") + a + " belongs to Abkowitz sets, not to model=\"" + traits.model_attribute + "\"");
+          Fail(e, std::string("attribute ") + a + " belongs to Abkowitz sets, not to model=\"" + set.model + "\"");
         }
       }
       if (e->Attribute("rudder_sign") != nullptr) set.rudder_sign = Enum(e, "rudder_sign", kRudderSignTable);
       if (set.rudder_sign != RudderSign::kStarboard) {
-        Fail(e, std::string("a set of model=\"") + traits.model_attribute + "\" is starboard positive (rudder_sign=\"starboard\")");
+        Fail(e, "a set of model=\"" + set.model + "\" is starboard positive (rudder_sign=\"starboard\")");
       }
     }
     std::set<std::string> canonical;
@@ -374,14 +386,14 @@ class Reader {
         set.citation = Text(c);
         set.citation_comments = std::move(pending);
       } else if (tag == "coefficient") {
-        Coefficient coefficient = ReadCoefficient(c, family);
+        Coefficient coefficient = ReadCoefficient(c, traits);
         const bool monomial = traits.abkowitz_terms && !IsWindCoefficient(coefficient.name);
         const std::string key = monomial ? CanonicalTermName(coefficient.term) : "#" + coefficient.name;
         if (!canonical.insert(key).second) {
           Fail(c, "duplicate coefficient " + coefficient.name + " in set '" + set.name +
                       "' (same term as an earlier coefficient)");
         }
-        if (set.model == ModelKind::kLinear && monomial && !coefficient.term.IsLinear()) {
+        if (traits.FindModel(set.model)->linear_terms_only && monomial && !coefficient.term.IsLinear()) {
           Fail(c, "coefficient " + coefficient.name + " is not a linear term, but set '" + set.name +
                       "' declares model=\"linear\"");
         }
@@ -615,9 +627,9 @@ std::string DatabaseToXml(const Database& db) {
     for (const CoefficientSet& set : ship.sets) {
       Comments(set.comments, 2, &out);
       Indent(&out, 2);
-      out += "<coefficient_set name=\"" + Escape(set.name) + "\" model=\"" + EnumToString(kModelKindTable, set.model) +
+      out += "<coefficient_set name=\"" + Escape(set.name) + "\" model=\"" + Escape(set.model) +
              "\"";
-      if (TraitsOf(set.model).abkowitz_terms) {
+      if (set.family().abkowitz_terms) {
         out += " normalisation=\"" + EnumToString(kSpeedNormalisationTable, set.normalisation) + "\" rigid_body=\"" +
                EnumToString(kRigidBodyTermsTable, set.rigid_body) + "\" rudder_sign=\"" +
                EnumToString(kRudderSignTable, set.rudder_sign) + "\"";

@@ -94,7 +94,7 @@ Term ParseKnownTerm(const std::string& name) {
 // coefficients such as wind_cx or tP by their name).
 const Coefficient* FindTerm(const CoefficientSet& set, const std::string& name) {
   if (IsWindCoefficient(name)) return set.Find(name);
-  if (FamilyOf(set.model) == Family::kMmg) {
+  if (set.family().hull_monomials) {
     int eq = 0, pv = 0, pr = 0;
     if (!ParseMmgHullName(name, &eq, &pv, &pr)) return set.Find(name);
     for (const Coefficient& c : set.coefficients) {
@@ -311,7 +311,7 @@ CoefficientSet* Apply(const std::vector<Planned>& plan, const CoefficientSet& fr
       Coefficient c;
       c.name = p.name;
       // Abkowitz monomials carry their parsed term; MMG and wind coefficients are named.
-      if (FamilyOf(set->model) == Family::kAbkowitz && !IsWindCoefficient(p.name)) c.term = ParseKnownTerm(p.name);
+      if (set->family().abkowitz_terms && !IsWindCoefficient(p.name)) c.term = ParseKnownTerm(p.name);
       c.quantity = filled.quantity;
       c.provenance = Provenance::kEstimated;
       c.source = p.source;
@@ -335,7 +335,7 @@ CoefficientSet* Apply(const std::vector<Planned>& plan, const CoefficientSet& fr
 CoefficientSet FreshClarkeSet(const std::string& set_name, const std::string& method, const std::string& lift_name) {
   CoefficientSet fresh;
   fresh.name = set_name;
-  fresh.model = ModelKind::kLinear;
+  fresh.model = "linear";
   fresh.normalisation = SpeedNormalisation::kApproach;
   // Folded: the linear set then has no X' rigid-body term, so the surge is decoupled and stays at
   // U0, as in the constant-speed linear theory Clarke's derivatives come from. (Explicit terms
@@ -765,7 +765,7 @@ void FillMmg(const FillOptions& options, Ship* ship, FillSummary* summary) {
   if (set_name.empty()) set_name = existing != nullptr ? existing->name : kDefaultMmgSetName;
   CoefficientSet fresh;
   fresh.name = set_name;
-  fresh.model = ModelKind::kMmg;
+  fresh.model = "mmg";
   fresh.rudder_sign = RudderSign::kStarboard;
   fresh.citation =
       "Estimated by shipfit fill --method mmg from the ship's particulars (docs/filling.md, \"MMG sets\"): linear hull "
@@ -834,12 +834,15 @@ std::vector<std::string> FillableWindNames() { return WindNames(); }
 FillMethod ResolveFillMethod(const FillOptions& options, const Ship& ship) {
   const int index = TargetIndex(options, ship);
   const CoefficientSet* set = index >= 0 ? &ship.sets[static_cast<std::size_t>(index)] : nullptr;
-  if (set != nullptr && FamilyOf(set->model) == Family::kMmgHarbour) {
-    throw InputError("ship '" + ship.id + "', set '" + set->name + "' is a harbour set (model=\"mmg-harbour\"): no "
-                     "method of shipfit fill estimates its four-quadrant coefficients; take them from tank tests "
-                     "(docs/harbour.md) or fit them to trials");
+  // The method the set's family row names (FamilyTraits::fill_method); a family without one is refused.
+  const char* set_method = set != nullptr ? set->family().fill_method : nullptr;
+  if (set != nullptr && set_method == nullptr) {
+    const FamilyTraits& family = set->family();
+    throw InputError("ship '" + ship.id + "', set '" + set->name + "' is a " + family.noun + " set (model=\"" +
+                     set->model + "\"): " +
+                     (family.no_fill != nullptr ? family.no_fill : "no method of shipfit fill estimates its coefficients"));
   }
-  const bool mmg_set = set != nullptr && FamilyOf(set->model) == Family::kMmg;
+  const bool mmg_set = set_method != nullptr && set_method == MethodName(FillMethod::kMmg);
   if (!options.method) return mmg_set ? FillMethod::kMmg : FillMethod::kClarke1983;
   if (set != nullptr) {
     const std::string where = "ship '" + ship.id + "', set '" + set->name + "'";
@@ -848,7 +851,7 @@ FillMethod ResolveFillMethod(const FillOptions& options, const Ship& ship) {
                                "--method mmg, or leave --method out to let the set's family choose");
     }
     if (*options.method == FillMethod::kMmg && !mmg_set) {
-      throw InputError(where + " is an Abkowitz set (model=\"" + EnumToString(kModelKindTable, set->model) +
+      throw InputError(where + " is an Abkowitz set (model=\"" + set->model +
                        "\"): method mmg estimates MMG coefficients; use --method clarke1983, or --set NEW for a new "
                        "MMG set");
     }

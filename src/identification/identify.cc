@@ -115,7 +115,7 @@ std::string DescribeReferenceSpeed(const Model& model, const IdentificationOptio
   switch (options.reference) {
     case ReferenceSpeedSource::kModel:
       return "the model's reference speed (" +
-             (TraitsOf(model.family()).abkowitz_terms ? "U0 = " + FormatDouble(first_speed) + " m/s"
+             (model.family().reference_speed ? "U0 = " + FormatDouble(first_speed) + " m/s"
                                                    : std::string("not used by this family")) + ")";
     case ReferenceSpeedSource::kGiven:
       return "--reference-speed " + FormatDouble(options.reference_speed) + " m/s";

@@ -74,7 +74,7 @@ void InputSchedule::Prepare(const Model& model, double approach_speed, std::vect
   }
   if (self_propelled) {
     if (!model.NeedsRevolutions()) {
-      throw InputError("--rpm self-propelled: this model (" + std::string(EnumToString(kFamilyTable, model.family())) +
+      throw InputError("--rpm self-propelled: this model (" + std::string(model.family().name) +
                        ") has no propeller");
     }
     const auto n_sp = model.SelfPropulsionRevolutions(approach_speed);

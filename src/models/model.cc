@@ -54,12 +54,7 @@ ModelState<double> Model::ApproachState(double speed) const {
 double Model::ReferenceSpeed(double /*n*/) const { return design_speed_; }
 
 std::string Model::RevolutionsProblem(double n) const {
-  if (!std::isfinite(n)) return "propeller revolutions must be finite";
-  if (!(n > 0)) {
-    return "the Abkowitz family expands about a propeller turning ahead: revolutions must be positive (cut the "
-           "record before the propeller stops or reverses, e.g. shipfit import --to T)";
-  }
-  return "";
+  return std::isfinite(n) ? "" : "propeller revolutions must be finite";
 }
 
 std::optional<double> Model::SelfPropulsionRevolutions(double speed) const {
@@ -109,13 +104,11 @@ std::optional<double> Model::SelfPropulsionRevolutions(double speed) const {
   return n;
 }
 
-void Model::BuildCommon(const Ship& ship, const CoefficientSet& set, Family family, const ModelOptions& options) {
+void Model::BuildCommon(const Ship& ship, const CoefficientSet& set, const char* family, const ModelOptions& options) {
   options_ = options;
-  family_ = FamilyOf(set.model);
+  family_ = &set.family();
   const std::string where = Context(ship, set);
-  if (family_ != family) {
-    throw InputError(where + ": not a set of the " + std::string(EnumToString(kFamilyTable, family)) + " family");
-  }
+  if (std::string(family_->name) != family) throw InputError(where + ": not a set of the " + family + " family");
   auto require = [&](const std::string& what) {
     const auto value = ship.Get(what);
     if (!value) throw InputError(where + ": missing particular " + what);
@@ -139,7 +132,7 @@ void Model::BuildCommon(const Ship& ship, const CoefficientSet& set, Family fami
   rudder_lag_ = tc;
 
   for (const Coefficient& c : set.coefficients) {
-    const bool odd = TraitsOf(set.model).abkowitz_terms && !IsWindCoefficient(c.name) && c.term.OddInRudder();
+    const bool odd = family_->abkowitz_terms && !IsWindCoefficient(c.name) && c.term.OddInRudder();
     const double sign = (set.rudder_sign == RudderSign::kPort && odd) ? -1.0 : 1.0;
     parameters_.push_back(sign * c.value());
     signs_.push_back(sign);

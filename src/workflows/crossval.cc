@@ -88,7 +88,7 @@ void RunFold(const Database& database, const std::string& ship_id, const std::st
     fold->converged = result.summary.converged;
     fold->message = result.summary.message;
     fold->fitted = result.fitted;
-    const Family family = FamilyOf(database.FindShip(ship_id).FindSet(set_name).model);
+    const FamilyTraits& family = database.FindShip(ship_id).FindSet(set_name).family();
     for (const FittedCoefficient& f : result.fitted) {
       fold->free.push_back(f.name);
       if (f.at_bound) fold->at_bound.push_back(f.name);

@@ -22,14 +22,14 @@ bool InPreset(const CoefficientSet& set, const Coefficient& c, FreePreset preset
   // The hull monomial's degree: Abkowitz terms, or MMG X/Y/N v r names; 0 for the rest.
   bool hydro = !c.term.IsAcceleration() && !IsWindCoefficient(c.name);
   int degree = c.term.Degree();
-  const FamilyTraits& family = TraitsOf(set.model);
+  const FamilyTraits& family = set.family();
   if (family.hull_monomials) {
     int eq = 0, pv = 0, pr = 0;
     hydro = ParseMmgHullName(c.name, &eq, &pv, &pr);
     degree = pv + pr;
   } else if (!family.abkowitz_terms) {
     // Named hull terms (the harbour family's Yv, Xvr, CD, ...) by the degree the schema gives them.
-    const NamedCoefficientInfo* info = FindNamedCoefficient(family.family, c.name);
+    const NamedCoefficientInfo* info = family.FindNamed(c.name);
     degree = info != nullptr ? info->hull_degree : 0;
     hydro = degree > 0;
   }
@@ -78,7 +78,7 @@ void AddBounds(const Model& model, const CoefficientSet& set, const std::vector<
 
 // The physical range of each free coefficient as its bound (narrowed by a user's --bound).
 void AddPhysicalBounds(const Model& model, const CoefficientSet& set, FitConfig* config) {
-  const Family family = FamilyOf(set.model);
+  const FamilyTraits& family = set.family();
   for (const std::string& name : config->free) {
     const std::optional<PhysicalRange> range = PhysicalRangeOf(family, name);
     if (!range) continue;

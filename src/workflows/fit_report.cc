@@ -117,7 +117,7 @@ Json FitReport(const Model& model, const Ship& ship, const CoefficientSet& set, 
       .Set("termination", EnumToString(kIdentificationTerminationTable, summary.termination));
   report.Set("converged", summary.converged).Set("message", summary.message);
   report.Set("time_s", summary.seconds).Set("rejected_simulations", summary.rejected_simulations);
-  report.Set("model_family", EnumToString(kFamilyTable, model.family()));
+  report.Set("model_family", model.family().name);
   report.Set("reference_speed", summary.reference_speed);
   report.Set("initial_state", EnumToString(kInitialStateModeTable, identification.initial_state));
   Json notes = Json::Array();

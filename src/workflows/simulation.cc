@@ -122,7 +122,7 @@ void RunManoeuvre(const Ship& ship, const CoefficientSet& set, const Model& mode
   summary.Set("integrator", result->integrator)
       .Set("integrator_steps", static_cast<double>(status.statistics.steps));
   summary.Set("status", status.reason == SimulationStatus::kManoeuvreComplete ? "complete" : "end_time");
-  summary.Set("model_family", EnumToString(kFamilyTable, model.family()));
+  summary.Set("model_family", model.family().name);
   summary.Set("rpm_rps", status.revolutions != 0.0 ? Json(status.revolutions) : Json());
 }
 

@@ -20,14 +20,14 @@ TEST(Database, ShippedMarinerHasBothSetsWithProvenance) {
   EXPECT_EQ(ship.id, "mariner");
   ASSERT_EQ(ship.sets.size(), 2u);
   const CoefficientSet& first = ship.FindSet("");
-  EXPECT_EQ(first.model, ModelKind::kNonlinear);
+  EXPECT_EQ(first.model, "nonlinear");
   EXPECT_EQ(first.rudder_sign, RudderSign::kPort);
   EXPECT_EQ(first.coefficients.size(), 45u);
   EXPECT_EQ(first.Find("Yv")->quantity.text, "-1160e-5");
   EXPECT_DOUBLE_EQ(first.Find("Yv")->value(), -0.0116);
   EXPECT_EQ(first.Find("Yv")->provenance, Provenance::kPublished);
   EXPECT_FALSE(first.citation.empty());
-  EXPECT_EQ(ship.FindSet("chislett1965-linear").model, ModelKind::kLinear);
+  EXPECT_EQ(ship.FindSet("chislett1965-linear").model, "linear");
   EXPECT_DOUBLE_EQ(*ship.Get("L"), 160.93);
 }
 

@@ -147,7 +147,7 @@ TEST(FillCommand, MmgSetIsFilledByItsFamilyAndSimulates) {
   EXPECT_NE(r.out.find("[kijima1990:Yvvv]"), std::string::npos) << r.out;
   const Database db = ReadDatabase(out);
   const CoefficientSet& set = db.FindShip("kvlcc2-7m-bare").FindSet("estimated");
-  EXPECT_EQ(set.model, ModelKind::kMmg);
+  EXPECT_EQ(set.model, "mmg");
   EXPECT_EQ(set.coefficients.size(), 36u);
   for (const Coefficient& c : set.coefficients) {
     EXPECT_EQ(c.provenance, Provenance::kEstimated) << c.name;

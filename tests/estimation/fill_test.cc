@@ -40,7 +40,7 @@ TEST(Fill, BareShipGetsNewFoldedSetWithClarkeValues) {
   const CoefficientSet& set = ship.sets.front();
   EXPECT_EQ(set.name, kDefaultEstimatedSetName);
   EXPECT_TRUE(summary.created_set);
-  EXPECT_EQ(set.model, ModelKind::kLinear);
+  EXPECT_EQ(set.model, "linear");
   EXPECT_EQ(set.normalisation, SpeedNormalisation::kApproach);
   EXPECT_EQ(set.rigid_body, RigidBodyTerms::kFolded);
   EXPECT_EQ(set.rudder_sign, RudderSign::kStarboard);
@@ -126,7 +126,7 @@ TEST(Fill, ExplicitAndFoldedFillsGiveTheSameSwayYawAccelerations) {
   Ship explicit_ship = db.FindShip("example-bare");
   CoefficientSet explicit_set;
   explicit_set.name = "explicit";
-  explicit_set.model = ModelKind::kLinear;
+  explicit_set.model = "linear";
   explicit_set.normalisation = SpeedNormalisation::kApproach;
   explicit_set.rigid_body = RigidBodyTerms::kExplicit;
   explicit_set.rudder_sign = RudderSign::kStarboard;
@@ -146,7 +146,7 @@ TEST(Fill, ExplicitAndFoldedFillsGiveTheSameSwayYawAccelerations) {
   Ship folded_ship = db.FindShip("example-bare");
   CoefficientSet folded;
   folded.name = "folded";
-  folded.model = ModelKind::kLinear;
+  folded.model = "linear";
   folded.normalisation = SpeedNormalisation::kApproach;
   folded.rigid_body = RigidBodyTerms::kFolded;
   folded.rudder_sign = RudderSign::kPort;

@@ -64,7 +64,7 @@ TEST(MmgFill, BareShipBecomesACompleteMmgSetOfEstimates) {
   EXPECT_EQ(summary.method, FillMethod::kMmg);
   EXPECT_FALSE(summary.created_set);  // the declared empty set "estimated" is filled
   const CoefficientSet& set = ship.FindSet("estimated");
-  EXPECT_EQ(set.model, ModelKind::kMmg);
+  EXPECT_EQ(set.model, "mmg");
   EXPECT_EQ(set.coefficients.size(), 36u);
   EXPECT_EQ(summary.filled.size(), 36u);
   for (const shipfit::Coefficient& c : set.coefficients) {
@@ -251,7 +251,7 @@ TEST(MmgFill, ShipWithoutSetGetsANewMmgSetThatSimulates) {
   ASSERT_EQ(ship.sets.size(), 1u);
   EXPECT_TRUE(summary.created_set);
   EXPECT_EQ(ship.sets[0].name, kDefaultMmgSetName);
-  EXPECT_EQ(ship.sets[0].model, ModelKind::kMmg);
+  EXPECT_EQ(ship.sets[0].model, "mmg");
   EXPECT_NE(summary.FullReport().find("model mmg"), std::string::npos);
   const std::shared_ptr<const Model> model = BuildModel(ship, ship.sets[0], ModelOptions());
   for (const char* spec : {"turn:35", "zigzag:10/10", "zigzag:-20/20"}) {

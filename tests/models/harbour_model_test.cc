@@ -66,8 +66,8 @@ MassMatrix EssoMass(const Model& m) {
 TEST(HarbourModel, EssoOsakaLoadsAsAHarbourModel) {
   const Database db = Esso();
   const auto model = EssoModel(db);
-  EXPECT_EQ(model->family(), Family::kMmgHarbour);
-  EXPECT_EQ(EnumToString(kFamilyTable, model->family()), "mmg-harbour");
+  EXPECT_EQ(&model->family(), FindFamily("mmg-harbour"));
+  EXPECT_STREQ(model->family().name, "mmg-harbour");
   EXPECT_TRUE(model->NeedsRevolutions());
   EXPECT_TRUE(model->UsesWind());
   EXPECT_EQ(model->NumParameters(), 61);  // 51 hydrodynamic coefficients and the 10 Fujiwara coefficients

@@ -54,7 +54,7 @@ Json Turn(const Model& model, const std::string& spec) {
 TEST(MmgModel, KvlccLoadsAsAnMmgModel) {
   const Database db = Kvlcc2();
   const auto model = Kvlcc2Model(db);
-  EXPECT_EQ(model->family(), Family::kMmg);
+  EXPECT_EQ(&model->family(), FindFamily("mmg"));
   EXPECT_TRUE(model->NeedsRevolutions());
   EXPECT_EQ(model->NumParameters(), 39);
   EXPECT_NE(dynamic_cast<const MmgModel*>(model.get()), nullptr);

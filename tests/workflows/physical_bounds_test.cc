@@ -34,7 +34,8 @@ FitWorkflowOptions Options(bool default_bounds) {
 }
 
 TEST(PhysicalRanges, EveryFamilyStatesTheSignsOfItsDamping) {
-  for (Family f : {Family::kAbkowitz, Family::kMmg, Family::kMmgHarbour}) {
+  for (const char* family : {"abkowitz", "mmg", "mmg-harbour"}) {
+    const FamilyTraits& f = *FindFamily(family);
     for (const char* name : {"Yv", "Nr"}) {
       const auto r = PhysicalRangeOf(f, name);
       ASSERT_TRUE(r.has_value()) << name;
@@ -42,13 +43,15 @@ TEST(PhysicalRanges, EveryFamilyStatesTheSignsOfItsDamping) {
       EXPECT_TRUE(std::isinf(r->lower));
     }
   }
-  EXPECT_EQ(PhysicalRangeOf(Family::kMmg, "wP0")->lower, 0.0);
-  EXPECT_EQ(PhysicalRangeOf(Family::kMmg, "wP0")->upper, 1.0);
-  EXPECT_EQ(PhysicalRangeOf(Family::kMmg, "R0")->lower, 0.0);
-  EXPECT_EQ(PhysicalRangeOf(Family::kMmgHarbour, "gammaP")->upper, 1.0);
-  EXPECT_TRUE(PhysicalRangeOf(Family::kAbkowitz, "Yvdot").has_value());
-  EXPECT_FALSE(PhysicalRangeOf(Family::kAbkowitz, "Yvd").has_value());  // Y_v delta, a rudder term
-  EXPECT_FALSE(PhysicalRangeOf(Family::kMmg, "Yvvr").has_value());
+  const FamilyTraits& abkowitz = *FindFamily("abkowitz");
+  const FamilyTraits& mmg = *FindFamily("mmg");
+  EXPECT_EQ(PhysicalRangeOf(mmg, "wP0")->lower, 0.0);
+  EXPECT_EQ(PhysicalRangeOf(mmg, "wP0")->upper, 1.0);
+  EXPECT_EQ(PhysicalRangeOf(mmg, "R0")->lower, 0.0);
+  EXPECT_EQ(PhysicalRangeOf(*FindFamily("mmg-harbour"), "gammaP")->upper, 1.0);
+  EXPECT_TRUE(PhysicalRangeOf(abkowitz, "Yvdot").has_value());
+  EXPECT_FALSE(PhysicalRangeOf(abkowitz, "Yvd").has_value());  // Y_v delta, a rudder term
+  EXPECT_FALSE(PhysicalRangeOf(mmg, "Yvvr").has_value());
 }
 
 // Fitted without the wind that blew during the trials, the hull tries to absorb it: Yv is driven to the

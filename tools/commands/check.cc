@@ -41,10 +41,11 @@ int RunCheck(const CheckArgs& args) {
     for (const CoefficientSet& set : ship.sets) {
       int counts[3] = {0, 0, 0};
       for (const Coefficient& c : set.coefficients) ++counts[static_cast<int>(c.provenance)];
-      if (TraitsOf(set.model).abkowitz_terms) {
-        std::printf("  set '%s': family abkowitz, %s, %s speed, %s rigid-body terms, %s-positive rudder; %zu "
+      const FamilyTraits& family = set.family();
+      if (family.abkowitz_terms) {
+        std::printf("  set '%s': family %s, %s, %s speed, %s rigid-body terms, %s-positive rudder; %zu "
                     "coefficients (%d published, %d estimated, %d fitted)\n",
-                    set.name.c_str(), EnumToString(kModelKindTable, set.model).c_str(),
+                    set.name.c_str(), family.name, set.model.c_str(),
                     EnumToString(kSpeedNormalisationTable, set.normalisation).c_str(),
                     EnumToString(kRigidBodyTermsTable, set.rigid_body).c_str(),
                     EnumToString(kRudderSignTable, set.rudder_sign).c_str(), set.coefficients.size(), counts[0],
@@ -52,7 +53,7 @@ int RunCheck(const CheckArgs& args) {
       } else {
         std::printf("  set '%s': family %s, starboard-positive rudder; %zu coefficients "
                     "(%d published, %d estimated, %d fitted)\n",
-                    set.name.c_str(), TraitsOf(set.model).description, set.coefficients.size(), counts[0], counts[1],
+                    set.name.c_str(), family.description, set.coefficients.size(), counts[0], counts[1],
                     counts[2]);
       }
       for (const Coefficient& c : set.coefficients) {

@@ -155,7 +155,8 @@ namespace {
 void PrintSummary(const FitWorkflowResult& result) {
   const IdentificationSummary& summary = result.summary;
   std::printf("%s", summary.BriefReport().c_str());
-  if (result.report["model_family"].AsString() == TraitsOf(Family::kAbkowitz).name) {
+  const FamilyTraits* family = FindFamily(result.report["model_family"].AsString());
+  if (family != nullptr && family->reference_speed) {
     std::printf("approach speed: %s\n", summary.reference_speed.c_str());
   }
   for (const std::string& n : summary.notes) std::printf("note: %s\n", n.c_str());

@@ -72,10 +72,10 @@ std::string ShipSection(const Context& c) {
     return "[" + std::to_string(it - sources.begin() + 1) + "]";
   };
   // The Abkowitz family states its normalisation and conventions; the MMG families have fixed ones.
-  const FamilyTraits& family = TraitsOf(set.model);
+  const FamilyTraits& family = set.family();
   const std::string kind =
       family.abkowitz_terms
-          ? Esc(EnumToString(kModelKindTable, set.model)) + " model, " +
+          ? Esc(set.model) + " model, " +
                 Esc(EnumToString(kSpeedNormalisationTable, set.normalisation)) + " speed normalisation, " +
                 Esc(EnumToString(kRigidBodyTermsTable, set.rigid_body)) + " rigid-body terms, rudder data positive to " +
                 Esc(EnumToString(kRudderSignTable, set.rudder_sign))

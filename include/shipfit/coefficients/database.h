@@ -38,15 +38,11 @@ constexpr std::size_t kMaxDatabaseBytes = std::size_t{64} << 20;  // 64 MiB
 constexpr double kMaxShipLength = 1000.0;   // [m], L
 constexpr double kMaxDesignSpeed = 100.0;   // [m/s], U0
 
-enum class ModelKind { kLinear, kNonlinear, kMmg, kMmgHarbour };  // linear/nonlinear: the Abkowitz family
 enum class SpeedNormalisation { kInstantaneous, kApproach };
 enum class RigidBodyTerms { kFolded, kExplicit };
 enum class RudderSign { kStarboard, kPort };  // which rudder deflection the published data calls positive
 enum class Provenance { kPublished, kEstimated, kFitted };
 
-constexpr EnumEntry<ModelKind> kModelKindTable[] = {
-    {ModelKind::kLinear, "linear"}, {ModelKind::kNonlinear, "nonlinear"}, {ModelKind::kMmg, "mmg"},
-    {ModelKind::kMmgHarbour, "mmg-harbour"}};
 constexpr EnumEntry<SpeedNormalisation> kSpeedNormalisationTable[] = {
     {SpeedNormalisation::kInstantaneous, "instantaneous"}, {SpeedNormalisation::kApproach, "approach"}};
 constexpr EnumEntry<RigidBodyTerms> kRigidBodyTermsTable[] = {{RigidBodyTerms::kFolded, "folded"},
@@ -78,9 +74,13 @@ struct Coefficient {
   double value() const { return quantity.value; }
 };
 
+struct FamilyTraits;  // coefficients/schema.h
+
 struct CoefficientSet {
   std::string name;
-  ModelKind model = ModelKind::kNonlinear;
+  // The model="..." attribute as written: it names the set's family in the registry
+  // (coefficients/schema.h): linear or nonlinear (Abkowitz), mmg, mmg-harbour, or a registered one.
+  std::string model = "nonlinear";
   SpeedNormalisation normalisation = SpeedNormalisation::kInstantaneous;
   RigidBodyTerms rigid_body = RigidBodyTerms::kFolded;
   RudderSign rudder_sign = RudderSign::kStarboard;
@@ -94,6 +94,10 @@ struct CoefficientSet {
   const Coefficient* Find(const std::string& name) const;
   Coefficient* Find(const std::string& name);
   std::vector<std::string> Names() const;
+  // The row of the family `model` declares. @throws InputError when no registered family has it.
+  const FamilyTraits& family() const;
+  // model="linear": the set may hold linear terms only.
+  bool LinearTermsOnly() const;
 };
 
 // A particular (L, U0, m_prime, ...) with its unit. Known names and units: Particulars::Known().

@@ -57,6 +57,7 @@ class AbkowitzModel : public ModelFamily<AbkowitzModel> {
   double iz_prime() const { return iz_; }
   bool explicit_rigid_body() const { return explicit_rigid_body_; }
   double ReferenceSpeed(double n) const override;
+  std::string RevolutionsProblem(double n) const override;
 
   // The accelerations of the Model interface (models/model.h), for any scalar.
   template <typename T, typename S>

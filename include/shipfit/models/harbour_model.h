@@ -60,7 +60,6 @@ class HarbourModel : public ModelFamily<HarbourModel> {
   // A_R, rudder_aspect_ratio, pitch_ratio, x_rudder; A_T, A_L with wind coefficients) or a coefficient.
   static HarbourModel Build(const Ship& ship, const CoefficientSet& set, const ModelOptions& options);
 
-  bool NeedsRevolutions() const override { return true; }
   std::string RevolutionsProblem(double n) const override;
   double draught() const { return draught_; }
   double mass() const { return mass_; }  // [kg]

@@ -28,7 +28,6 @@ class MmgModel : public ModelFamily<MmgModel> {
   // (T, displacement, xG, D_P, H_R, A_R, ...) or a coefficient (R0, tP, ...) is missing.
   static MmgModel Build(const Ship& ship, const CoefficientSet& set, const ModelOptions& options);
 
-  bool NeedsRevolutions() const override { return true; }
   // n >= 0: the standard method is an ahead-running model; astern revolutions need mmg-harbour.
   std::string RevolutionsProblem(double n) const override;
   double draught() const { return draught_; }

@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -94,7 +95,8 @@ class Model {
  public:
   virtual ~Model() = default;
 
-  Family family() const { return family_; }
+  // The family's row (coefficients/schema.h): its name, schema and what it needs.
+  const FamilyTraits& family() const { return *family_; }
   // p in shipfit's convention, one per coefficient of the set, in set order.
   const std::vector<double>& parameters() const { return parameters_; }
   int NumParameters() const { return static_cast<int>(parameters_.size()); }
@@ -118,8 +120,8 @@ class Model {
   const std::string& description() const { return description_; }
   const DivergenceLimits& limits() const { return limits_; }
 
-  // Whether the model takes the propeller revolutions as an input (MMG), and the wind.
-  virtual bool NeedsRevolutions() const { return false; }
+  // Whether the model takes the propeller revolutions as an input (its family's row), and the wind.
+  bool NeedsRevolutions() const { return family_->needs_revolutions; }
   bool UsesWind() const { return wind_.used; }
   // The revolutions for which X = 0 in straight motion at speed u (self-propulsion), when the
   // family has a propeller; nullopt otherwise or when no n in (0, 1000] rps does it.
@@ -128,7 +130,7 @@ class Model {
   // U0 n / n0 when the ship states n0; families that need no reference speed return U0.
   virtual double ReferenceSpeed(double n) const;
   // Why the model cannot take the revolutions n [1/s] ("" when it can): the Abkowitz family takes
-  // n > 0 only, the MMG standard method n >= 0, the harbour family any finite n.
+  // n > 0 only, the MMG standard method n >= 0, the harbour family (and this default) any finite n.
   virtual std::string RevolutionsProblem(double n) const;
   ModelState<double> ApproachState(double speed) const;
 
@@ -193,14 +195,15 @@ class Model {
   Model() = default;
   // Reads what every family shares: L, U0, the rudder actuator, the wind model, and the parameter
   // vector (names, convention signs). @throws InputError naming ship, set and particular.
-  void BuildCommon(const Ship& ship, const CoefficientSet& set, Family family, const ModelOptions& options);
+  // `family`: the name of the builder's family (a set of another family is refused).
+  void BuildCommon(const Ship& ship, const CoefficientSet& set, const char* family, const ModelOptions& options);
   static std::string Context(const Ship& ship, const CoefficientSet& set);
   // A particular that must be given and positive. @throws InputError "WHERE: missing particular NAME (WHAT)".
   static double RequirePositive(const Ship& ship, const std::string& where, const char* name, const char* what);
   // x_G [m] forward of midship: the particular xG, else xG_prime L, else 0.
   static double CentreOfGravity(const Ship& ship, double length);
 
-  Family family_ = Family::kAbkowitz;
+  const FamilyTraits* family_ = nullptr;
   std::vector<double> parameters_;
   std::vector<double> signs_;
   std::vector<std::string> names_;
@@ -273,6 +276,16 @@ class ModelFamily : public Model {
 // The families (src/models/registry.cc): the model of a set, by the family its `model` attribute
 // declares. @throws InputError naming the ship, set and what is missing or inconsistent.
 std::shared_ptr<const Model> BuildModel(const Ship& ship, const CoefficientSet& set, const ModelOptions& options);
+
+// How a family makes its model of a set (e.g. a ModelFamily<Derived>'s static Build).
+using ModelBuilder =
+    std::function<std::shared_ptr<const Model>(const Ship& ship, const CoefficientSet& set, const ModelOptions& options)>;
+
+// Adds a family at run time (docs/simulation.md, "Adding a model family"): its row, registered in
+// coefficients/schema.h so that the database reads its sets (model="..."), and its builder. Every
+// front end and workflow then simulates, fits and predicts it through BuildModel.
+// @throws InputError when the row's name or a model attribute is taken (RegisterFamily).
+const FamilyTraits& RegisterModelFamily(FamilyTraits traits, ModelBuilder build);
 
 }  // namespace shipfit
 

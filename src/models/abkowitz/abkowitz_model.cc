@@ -9,7 +9,7 @@ namespace shipfit {
 AbkowitzModel AbkowitzModel::Build(const Ship& ship, const CoefficientSet& set, const ModelOptions& options) {
   AbkowitzModel model;
   const std::string where = Context(ship, set);
-  model.BuildCommon(ship, set, Family::kAbkowitz, options);
+  model.BuildCommon(ship, set, "abkowitz", options);
   const double L = model.length_;
   model.n0_ = ship.Get("n0");
   if (model.n0_ && !(*model.n0_ > 0)) throw InputError(where + ": n0 must be positive");
@@ -95,12 +95,21 @@ AbkowitzModel AbkowitzModel::Build(const Ship& ship, const CoefficientSet& set, 
     throw InputError(where + ": the mass matrix (m' - X'udot, m' - Y'vdot, ...) is not positive definite; "
                      "check the signs of the acceleration derivatives");
   }
-  model.description_ = where + " (" + EnumToString(kModelKindTable, set.model) + ", " +
+  model.description_ = where + " (" + set.model + ", " +
                        EnumToString(kSpeedNormalisationTable, set.normalisation) + " speed, " +
                        EnumToString(kRigidBodyTermsTable, set.rigid_body) + " rigid-body terms, " +
                        EnumToString(kRudderSignTable, set.rudder_sign) + "-positive rudder data" +
                        (options.drift_correction ? ", drift-angle correction" : "") + ")";
   return model;
+}
+
+std::string AbkowitzModel::RevolutionsProblem(double n) const {
+  if (!std::isfinite(n)) return "propeller revolutions must be finite";
+  if (!(n > 0)) {
+    return "the Abkowitz family expands about a propeller turning ahead: revolutions must be positive (cut the "
+           "record before the propeller stops or reverses, e.g. shipfit import --to T)";
+  }
+  return "";
 }
 
 double AbkowitzModel::ReferenceSpeed(double n) const {

@@ -15,7 +15,7 @@ std::string HarbourModel::RevolutionsProblem(double n) const {
 HarbourModel HarbourModel::Build(const Ship& ship, const CoefficientSet& set, const ModelOptions& options) {
   HarbourModel model;
   const std::string where = Context(ship, set);
-  model.BuildCommon(ship, set, Family::kMmgHarbour, options);
+  model.BuildCommon(ship, set, "mmg-harbour", options);
   // Any surge speed, ahead or astern, is a state of this family.
   model.limits_.min_surge_fraction = -std::numeric_limits<double>::infinity();
   const double L = model.length_;

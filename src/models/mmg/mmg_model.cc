@@ -18,7 +18,7 @@ std::string MmgModel::RevolutionsProblem(double n) const {
 MmgModel MmgModel::Build(const Ship& ship, const CoefficientSet& set, const ModelOptions& options) {
   MmgModel model;
   const std::string where = Context(ship, set);
-  model.BuildCommon(ship, set, Family::kMmg, options);
+  model.BuildCommon(ship, set, "mmg", options);
   const double L = model.length_;
   auto require = [&](const char* name, const char* what) { return RequirePositive(ship, where, name, what); };
   model.draught_ = require("T", "draught, m");
