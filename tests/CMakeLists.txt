@@ -12,7 +12,7 @@ foreach(module core coefficients trials integrators models characteristics verif
   endif()
 endforeach()
 
-# The code's shape (docs/architecture.md): no function in src/, tools/ or gui/ over 120 lines, no
+# The code's shape (docs/architecture.md): no function in src/, tools/, gui/ or python/src/ over 120 lines, no
 # command file over 250 lines. A lexical scan in Python (Debian python3, installed with the rest).
 find_program(SHIPFIT_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT SHIPFIT_PYTHON3)
@@ -21,7 +21,7 @@ endif()
 if(SHIPFIT_PYTHON3)
   add_test(NAME function_lengths
            COMMAND ${SHIPFIT_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py
-                   src tools gui --max-lines 120 --max-file-lines 250 --file-glob "tools/commands/*.cc"
+                   src tools gui python/src --max-lines 120 --max-file-lines 250 --file-glob "tools/commands/*.cc"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 if(SHIPFIT_PYTHON3)

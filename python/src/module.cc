@@ -634,15 +634,8 @@ E Parse(const EnumEntry<E> (&table)[N], const std::string& text, const std::stri
   return value;
 }
 
-}  // namespace
-}  // namespace shipfit::python
-
-PYBIND11_MODULE(_shipfit, m) {
-  using namespace shipfit;          // NOLINT
-  using namespace shipfit::python;  // NOLINT
-  m.doc() = "shipfit's compiled core (use the package `shipfit`, docs/python.md)";
-  m.attr("__version__") = SHIPFIT_VERSION_STRING;
-
+// One Bind<Area>() per area of the module, in the order the types depend on each other.
+void BindErrors(py::module_& m) {
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -651,8 +644,10 @@ PYBIND11_MODULE(_shipfit, m) {
       PyErr_SetString(input_error.ptr(), e.what());
     }
   });
+}
 
-  // ---- database ------------------------------------------------------------------------------
+// The database: coefficients and sets.
+void BindCoefficients(py::module_& m) {
   py::class_<Coefficient>(m, "Coefficient", "One coefficient of a set, as written in the database.")
       .def_readonly("name", &Coefficient::name, "The name as written, e.g. 'Yvvr'.")
       .def_property(
@@ -697,7 +692,7 @@ PYBIND11_MODULE(_shipfit, m) {
   py::class_<CoefficientSet>(m, "CoefficientSet", "A named coefficient set of a ship.")
       .def_readonly("name", &CoefficientSet::name)
       .def_property_readonly("model", [](const CoefficientSet& s) { return s.model; },
-                             "'linear', 'nonlinear' (Abkowitz) or 'mmg'.")
+                             "The model=\"...\" attribute: 'linear', 'nonlinear' (Abkowitz), 'mmg', 'mmg-harbour' or a registered family's.")
       .def_property_readonly("normalisation",
                              [](const CoefficientSet& s) { return Name(kSpeedNormalisationTable, s.normalisation); })
       .def_property_readonly("rudder_sign", [](const CoefficientSet& s) { return Name(kRudderSignTable, s.rudder_sign); })
@@ -726,7 +721,10 @@ PYBIND11_MODULE(_shipfit, m) {
         return "<CoefficientSet '" + s.name + "' " + s.model + ", " +
                std::to_string(s.coefficients.size()) + " coefficients>";
       });
+}
 
+// The database: ships and the file.
+void BindDatabase(py::module_& m) {
   py::class_<Ship>(m, "Ship", "A ship: particulars and coefficient sets.")
       .def_readonly("id", &Ship::id)
       .def_readonly("name", &Ship::name)
@@ -782,8 +780,10 @@ PYBIND11_MODULE(_shipfit, m) {
       .def("__repr__", [](const Database& db) {
         return "<Database '" + db.path + "' " + std::to_string(db.ships.size()) + " ships>";
       });
+}
 
-  // ---- trajectories --------------------------------------------------------------------------
+// Trajectories, the characteristics of a record, atomic writes.
+void BindTrajectories(py::module_& m) {
   py::class_<Trajectory>(m, "Trajectory", "Samples of a run or trial (SI inside; columns() in file units).")
       .def_readwrite("comments", &Trajectory::comments)
       .def_property(
@@ -829,7 +829,10 @@ PYBIND11_MODULE(_shipfit, m) {
       "L and U0 as `shipfit characteristics` takes them (0 = unknown).");
   m.def("write_file_atomically", [](const std::string& path, const std::string& text) { WriteFileAtomically(path, text); },
         py::arg("path"), py::arg("text"));
+}
 
+// The workflows of simulate, validate and the timing aid.
+void BindSimulation(py::module_& m) {
   // Timing aid for docs/python.md: n library calls of the benchmark's configuration (Dormand-Prince
   // 1e-6, `duration`, store on/off, characteristics on/off) inside C++, seconds per call.
   m.def(
@@ -863,6 +866,10 @@ PYBIND11_MODULE(_shipfit, m) {
         py::arg("speed"), py::arg("rpm"), py::arg("wind"), py::arg("current"), py::arg("integrator"),
         py::arg("tolerance"), py::arg("step"), py::arg("sample"), py::arg("duration"), py::arg("drift_correction"),
         py::arg("neutral_rudder"), py::arg("command"), py::arg("rudder"), py::arg("noise"), py::arg("seed"));
+}
+
+// The workflows of fit, predict, sensitivity, uncertainty, verify, gci and fill.
+void BindWorkflows(py::module_& m) {
   py::class_<FitSetupOptions>(m, "FitSetupOptions", "The fit's settings as text, as `shipfit fit` takes them.")
       .def(py::init<>())
       .def_readwrite("free", &FitSetupOptions::free)
@@ -902,4 +909,19 @@ PYBIND11_MODULE(_shipfit, m) {
       .def_readwrite("lift_slope", &FillTextOptions::lift_slope)
       .def_readwrite("mmg_nonlinear", &FillTextOptions::mmg_nonlinear);
   m.def("fill", &Fill, py::arg("database"), py::arg("ship"), py::arg("options"));
+}
+
+}  // namespace
+}  // namespace shipfit::python
+
+PYBIND11_MODULE(_shipfit, m) {
+  using namespace shipfit::python;  // NOLINT
+  m.doc() = "shipfit's compiled core (use the package `shipfit`, docs/python.md)";
+  m.attr("__version__") = SHIPFIT_VERSION_STRING;
+  BindErrors(m);
+  BindCoefficients(m);
+  BindDatabase(m);
+  BindTrajectories(m);
+  BindSimulation(m);
+  BindWorkflows(m);
 }
