@@ -45,6 +45,8 @@ enum StateIndex { kU = 0, kV = 1, kR = 2, kX0 = 3, kY0 = 4, kPsi = 5, kDelta = 6
 // The Jet type of identification's cost functions (DynamicAutoDiffCostFunction, stride 16).
 using FitJet = ceres::Jet<double, 16>;
 
+// Options of the model build. A family's row lists those it reads (FamilyTraits::options); today
+// only the Abkowitz family reads any, the others ignore them.
 struct ModelOptions {
   bool drift_correction = false;         // Abkowitz: evaluate delta terms at delta_e = delta - beta_R (model.md §3.1)
   std::optional<double> x_rudder;        // Abkowitz [m]; default: particular x_rudder, else -L/2
