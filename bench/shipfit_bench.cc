@@ -19,7 +19,8 @@
 //                     coefficients 8-15 % off the tank tests, and fitted from the tank-test set: multiple shooting
 //                     over 5 s segments (continuity sigma 0.02 of the noise, the default of multiple shooting
 //                     alone), covariance (classic and cluster-robust) included; counters: iterations,
-//                     converged, the largest relative error of the 20 and the peak resident memory (MB).
+//                     converged, the largest relative error of the 20 and the largest error in robust standard
+//                     errors, and the peak resident memory (MB; the process's, run it alone).
 //   BM_Uncertainty10kTurns: Monte Carlo of 10 000 Mariner turning circles (turn:35 until complete,
 //                     Dormand-Prince rtol 1e-6, sigma 5 % on every coefficient, 2 threads), with
 //                     the characteristics of every sample; target <= 3 s.
@@ -344,35 +345,21 @@ void BM_FitHarbourRecords(benchmark::State& state) {
   options.threads = 2;
   std::string why;
   options.sigmas.Parse("x=0.05,y=0.05,psi=0.3,u=0.005,v=0.005,r=0.1", &why);
-  if (std::getenv("SHIPFIT_BENCH_EXPLAIN") != nullptr) {
-    std::vector<std::string> candidates;
-    for (const std::string& n : c.start->names()) {
-      if (n.rfind("wind_", 0) != 0) candidates.push_back(n);
-    }
-    SubsetSelectionOptions so;
-    so.collinearity_threshold = std::atof(std::getenv("SHIPFIT_BENCH_EXPLAIN"));
-    SubsetSelection sel;
-    SelectIdentifiableSubset(*c.start, c.trials, candidates, c.start->parameters(), options, so, &sel);
-    std::fprintf(stderr, "%s\n", sel.Explain().c_str());
-    return;
-  }
   std::size_t samples = 0;
   for (const Trial& t : c.trials) samples += t.data.size();
   int iterations = 0;
   bool converged = false;
-  double worst = 0.0;
+  double worst = 0.0, worst_se = 0.0;
   for (auto _ : state) {
-    std::vector<double> p = std::getenv("SHIPFIT_BENCH_FROM_TRUTH") != nullptr ? c.truth : c.start->parameters();
-    if (const char* seg = std::getenv("SHIPFIT_BENCH_SEGMENT")) options.segment_length = std::atof(seg);
-    if (const char* cf = std::getenv("SHIPFIT_BENCH_CONTINUITY")) options.continuity_factor = std::atof(cf);
-    if (const char* ft = std::getenv("SHIPFIT_BENCH_FTOL")) options.solver.function_tolerance = std::atof(ft);
+    std::vector<double> p = c.start->parameters();
     IdentificationSummary summary;
     converged = Identify(*c.start, c.trials, fit, options, &p, &summary);
     iterations = summary.iterations;
-    worst = 0.0;
+    worst = worst_se = 0.0;
     for (const CoefficientEstimate& e : summary.coefficients) {
       const std::size_t i = static_cast<std::size_t>(e.index);
       worst = std::max(worst, std::abs(p[i] - c.truth[i]) / std::abs(c.truth[i]));
+      worst_se = std::max(worst_se, std::abs(p[i] - c.truth[i]) / e.std_error);
       if (options.verbose) {
         std::fprintf(stderr, "%-8s truth %12.6g start %12.6g fitted %12.6g  std_error %10.3g (classic %10.3g)  "
                      "error/se %6.2f\n", e.name.c_str(), c.truth[i], c.start->parameters()[i], p[i], e.std_error,
@@ -386,6 +373,7 @@ void BM_FitHarbourRecords(benchmark::State& state) {
   state.counters["iterations"] = iterations;
   state.counters["converged"] = converged ? 1 : 0;
   state.counters["worst_rel_error"] = worst;
+  state.counters["worst_error_per_se"] = worst_se;
   state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 BENCHMARK(BM_FitHarbourRecords)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();

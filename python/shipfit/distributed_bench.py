@@ -64,6 +64,8 @@ def main(argv=None) -> int:
     parser.add_argument("--scan", default="25,100,250,1000", help="chunk sizes for the overhead scan (2 workers)")
     parser.add_argument("--scan-turns", type=int, default=4000, help="samples per point of the scan")
     parser.add_argument("--cases", default="mc,fleet,fleet batched", help="which of mc, fleet, fleet batched")
+    parser.add_argument("--targets", default="serial,1 worker,2 workers",
+                        help="where the cases run: serial (this process), 1 worker, 2 workers")
     parser.add_argument("--json", help="write the figures here")
     args = parser.parse_args(argv)
     ship = os.path.join(args.source, "coefficients", "mariner.xml")
@@ -75,7 +77,10 @@ def main(argv=None) -> int:
         sys.stderr.flush()
 
     clusters = {w: _cluster(w) for w in (1, 2)}
-    where: Dict[str, Any] = {"serial": None, "1 worker": clusters[1][1], "2 workers": clusters[2][1]}
+    targets = [t.strip() for t in args.targets.split(",")]
+    where: Dict[str, Any] = {name: client for name, client in
+                             (("serial", None), ("1 worker", clusters[1][1]), ("2 workers", clusters[2][1]))
+                             if name in targets}
     best: Dict[str, Dict[str, Any]] = {}
     reference: Dict[str, Any] = {}
     equal = {"mc": True, "fleet": True}
@@ -130,6 +135,11 @@ def main(argv=None) -> int:
                            "jobs_per_task": args.jobs_per_task, "rounds": args.rounds, "best": best,
                            "equal_serial": equal, "noop_ms_per_task": noop, "scan": scan}
     for case in args.cases.split(","):
+        if any(f"{case} | {n}" not in best for n in ("serial", "1 worker", "2 workers")):
+            one, two = (best[f"{case} | {n}"]["s"] for n in ("1 worker", "2 workers"))
+            out[f"{case} ratio 2/1"] = one / two
+            log(f"{case}: 1 worker {one:.2f} s, 2 workers {two:.2f} s: 2 vs 1 x{one / two:.2f}")
+            continue
         s, one, two = (best[f"{case} | {n}"]["s"] for n in ("serial", "1 worker", "2 workers"))
         out[f"{case} ratio 2/1"] = one / two
         out[f"{case} ratio 2/serial"] = s / two
