@@ -72,6 +72,19 @@ TEST(ReadStudy, ReadsTheShippedKvlcc2Study) {
   EXPECT_EQ(s.uncertainties[0].samples, 100);
 }
 
+TEST(ReadStudy, ReadsTheShippedSeaTrialStudy) {
+  const Study s = ReadStudy(testing::SourcePath("trials/kvlcc2-sea-study.xml"));
+  EXPECT_EQ(s.ship_id, "kvlcc2-7m-start");
+  ASSERT_EQ(s.trials.size(), 5u);
+  ASSERT_TRUE(s.crossval.has_value());
+  EXPECT_EQ(s.crossval->setup.free, "Yv,Yr,Nv,Nr,wind_cx,wind_cy,wind_cn");
+  EXPECT_EQ(s.crossval->trials.size(), 5u);
+  EXPECT_EQ(s.crossval->folds, "loto");
+  EXPECT_EQ(s.crossval->horizons, (std::vector<double>{10.0, 30.0, 60.0}));
+  EXPECT_EQ(s.crossval->initial_state, InitialStateMode::kPrior);
+  EXPECT_FALSE(s.fit.has_value());
+}
+
 TEST(ReadStudy, ErrorsNameTheStudyLineAndElement) {
   const std::string dir = testing::TempDir("workflows_study_errors");
   const std::string ship = testing::SourcePath("coefficients/mariner.xml");
