@@ -17,8 +17,8 @@
 //                     real free-running ones (10 Hz, 59 400 samples; random rudder orders and revolution changes
 //                     with astern phases; AR(1) noise of correlation 0.95), made by the harbour family with 20
 //                     coefficients 8-15 % off the tank tests, and fitted from the tank-test set: multiple shooting
-//                     over 5 s segments (continuity sigma 0.02 of the noise, the default of multiple shooting
-//                     alone), covariance (classic and cluster-robust) included; counters: iterations,
+//                     over 5 s segments (/5; /2: 2 s segments) with the continuity sigma 0.02 of the noise (the
+//                     default of multiple shooting alone), covariance (classic and robust) included; counters: iterations,
 //                     converged, the largest relative error of the 20 and the largest error in robust standard
 //                     errors, and the peak resident memory (MB; the process's, run it alone).
 //   BM_Uncertainty10kTurns: Monte Carlo of 10 000 Mariner turning circles (turn:35 until complete,
@@ -340,7 +340,7 @@ void BM_FitHarbourRecords(benchmark::State& state) {
   IdentificationOptions options;
   options.verbose = std::getenv("SHIPFIT_BENCH_VERBOSE") != nullptr;
   options.shooting = ShootingType::kMultiple;
-  options.segment_length = 5.0;
+  options.segment_length = static_cast<double>(state.range(0));  // [s]
   options.initial_state = InitialStateMode::kPrior;
   options.threads = 2;
   std::string why;
@@ -376,7 +376,7 @@ void BM_FitHarbourRecords(benchmark::State& state) {
   state.counters["worst_error_per_se"] = worst_se;
   state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
-BENCHMARK(BM_FitHarbourRecords)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_FitHarbourRecords)->Arg(5)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 #endif
 
 #ifdef SHIPFIT_HAVE_analysis
