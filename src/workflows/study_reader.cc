@@ -372,7 +372,15 @@ StudyCrossval ReadCrossval(const Reader& r, const tinyxml2::XMLElement* e, const
     return a;
   }
   a.setup.free = r.Get(e, "free", true);
-  if (a.setup.free.rfind("auto", 0) != 0) r.CheckCoefficients(e, r.GetList(e, "free"), "free");
+  // Names are checked here; a preset (linear, nonlinear, missing) or auto[:NAMES] is the fit's to expand.
+  const std::string& free = a.setup.free;
+  if (free.rfind("auto:", 0) == 0) {
+    std::vector<std::string> names;
+    for (const std::string& n : Split(free.substr(5), ',')) names.push_back(Trim(n));
+    r.CheckCoefficients(e, names, "free");
+  } else if (free != "auto" && free != "linear" && free != "nonlinear" && free != "missing") {
+    r.CheckCoefficients(e, r.GetList(e, "free"), "free");
+  }
   a.trials = FitTrials(r, e, s);
   if (a.trials.size() < 2) r.Fail(e, "cross-validation needs at least two trials");
   a.folds = r.Get(e, "folds");

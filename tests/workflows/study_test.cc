@@ -114,6 +114,8 @@ TEST(ReadStudy, ErrorsNameTheStudyLineAndElement) {
        "study.xml:3: <crossval>: free= goes with a computed crossval, not with file="},
       {"<crossval free=\"Nr\" folds=\"3\" colinearity=\"4\"/>\n",
        "study.xml:3: <crossval>: unknown attribute 'colinearity'"},
+      {two_trials + "<crossval free=\"auto:Nr,Nx\"/>\n",
+       "study.xml:5: <crossval>: free: coefficient 'Nx' is not in set"},
   };
   for (const auto& c : cases) {
     const std::string path = dir + "/study.xml";
@@ -122,6 +124,11 @@ TEST(ReadStudy, ErrorsNameTheStudyLineAndElement) {
     EXPECT_NE(message.find(c.message), std::string::npos) << message << "\nexpected: " << c.message;
   }
   EXPECT_NE(ReadError(dir + "/absent.xml").find("absent.xml: no such study file"), std::string::npos);
+  // A preset or auto is expanded by the fit, not checked as names.
+  for (const char* free : {"linear", "auto", "auto:Nr,Yv"}) {
+    Write(dir + "/study.xml", head + two_trials + "<crossval free=\"" + free + "\"/>\n</study>\n");
+    EXPECT_EQ(ReadError(dir + "/study.xml"), "") << free;
+  }
 }
 
 TEST(RunStudy, FitsAndPredictsASmallStudy) {
