@@ -73,55 +73,6 @@ void MessageLog::Add(MessageLevel level, const std::string& text) {
   if (sink_) sink_(messages_.back());
 }
 
-// ---- ManoeuvreInput -----------------------------------------------------------------------------
-
-std::string ManoeuvreInput::Spec() const {
-  const double signed_angle = side >= 0 ? rudder_deg : -rudder_deg;
-  switch (type) {
-    case ManoeuvreType::kTurn:
-      return "turn:" + FormatDouble(signed_angle);
-    case ManoeuvreType::kZigzag:
-      return "zigzag:" + FormatDouble(signed_angle) + "/" + FormatDouble(check_deg);
-    case ManoeuvreType::kPullout:
-      return "pullout:" + FormatDouble(signed_angle);
-    case ManoeuvreType::kSpiral:
-      return "spiral:" + FormatDouble(spiral_max_deg) + "/" + FormatDouble(spiral_hold_s);
-    case ManoeuvreType::kRudderTable:
-      return "rudder:" + table_file;
-    case ManoeuvreType::kStop:
-      return "stop:" + FormatDouble(stop_rps) + "/" + FormatDouble(stop_ramp_s);
-  }
-  return "turn:35";
-}
-
-ManoeuvreInput ManoeuvreInput::FromSpec(const ManoeuvreSpec& spec) {
-  ManoeuvreInput in;
-  in.type = spec.type;
-  in.side = spec.side >= 0 ? 1 : -1;
-  switch (spec.type) {
-    case ManoeuvreType::kTurn:
-    case ManoeuvreType::kPullout:
-      in.rudder_deg = spec.rudder_deg;
-      break;
-    case ManoeuvreType::kZigzag:
-      in.rudder_deg = spec.rudder_deg;
-      in.check_deg = spec.check_deg;
-      break;
-    case ManoeuvreType::kSpiral:
-      in.spiral_max_deg = spec.spiral_max_deg;
-      in.spiral_hold_s = spec.spiral_hold_s;
-      break;
-    case ManoeuvreType::kRudderTable:
-      in.table_file = spec.table_file;
-      break;
-    case ManoeuvreType::kStop:
-      in.stop_rps = spec.stop_revolutions;
-      in.stop_ramp_s = spec.stop_ramp_s;
-      break;
-  }
-  return in;
-}
-
 // ---- AppState: database -------------------------------------------------------------------------
 
 AppState::AppState() { spec_ = ManoeuvreSpec::Parse(manoeuvre_.Spec()); }
@@ -647,7 +598,7 @@ bool AppState::LoadTrial(const std::string& path) {
     auto t = std::make_unique<TrialOverlay>();
     t->path = path;
     t->data = ReadTrajectoryCsv(path);
-    t->manoeuvre = Trim(t->data.Comment("manoeuvre"));
+    t->manoeuvre = ManoeuvreOfTrial(t->data, ManoeuvreLookup::kCommentText).text;
     trial_ = std::move(t);
     UpdateTrialCharacteristics();
     log_.Info("overlaid trial " + path + " (" + std::to_string(trial_->data.size()) + " samples" +

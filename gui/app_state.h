@@ -43,6 +43,7 @@
 #include "shipfit/manoeuvres/manoeuvre.h"
 #include "shipfit/manoeuvres/simulate.h"
 #include "shipfit/models/model.h"
+#include "shipfit/prediction/trial_manoeuvre.h"
 #include "shipfit/trials/trajectory.h"
 #include "shipfit/workflows/write_back.h"
 
@@ -56,21 +57,9 @@ enum class EquationSet {
 constexpr EnumEntry<EquationSet> kEquationSetTable[] = {{EquationSet::kSet, "nonlinear"},
                                                         {EquationSet::kLinearTerms, "linear"}};
 
-// The manoeuvre as the widgets edit it; Spec() is the text ManoeuvreSpec::Parse reads.
-struct ManoeuvreInput {
-  ManoeuvreType type = ManoeuvreType::kTurn;
-  double rudder_deg = 35.0;      // magnitude of the rudder order (turn, zigzag, pull-out)
-  int side = 1;                  // +1 first order to starboard, -1 to port
-  double check_deg = 10.0;       // zigzag check heading change
-  double spiral_max_deg = 25.0;  // spiral: largest rudder angle
-  double spiral_hold_s = 600.0;  // spiral: hold time of each step
-  std::string table_file;        // rudder table CSV (t_s,delta_deg)
-  double stop_rps = -8.0;        // stopping: ordered revolutions [1/s]
-  double stop_ramp_s = 5.0;      // stopping: time to reach them [s]
-
-  std::string Spec() const;  // "turn:35", "zigzag:-10/10", "spiral:25/600", "rudder:FILE"
-  static ManoeuvreInput FromSpec(const ManoeuvreSpec& spec);
-};
+// The manoeuvre as the widgets edit it (a row-driven form: ManoeuvreTypes() gives each type's controls);
+// Spec() is the text ManoeuvreSpec::Parse reads.
+using ManoeuvreInput = ManoeuvreForm;
 
 // Everything besides the coefficients that decides a simulation.
 struct SimulationSettings {

@@ -157,7 +157,7 @@ void FitJob::Run(Request request, FitOutcome outcome) {
     outcome.values = FittedCoefficients(*request.model, outcome.summary);
     // Before/after comparison on the first trial's manoeuvre.
     try {
-      const std::string text = Trim(request.trials.front().data.Comment("manoeuvre"));
+      const std::string text = ManoeuvreOfTrial(request.trials.front().data, ManoeuvreLookup::kCommentText).text;
       const ManoeuvreSpec spec = text.empty() ? request.current_spec : ManoeuvreSpec::Parse(text);
       outcome.comparison_manoeuvre = spec.text;
       outcome.before = AppState::SimulateRun(*request.model, outcome.start, spec, request.simulation, request.ship);

@@ -15,17 +15,6 @@ namespace {
 
 constexpr double kKnot = 1852.0 / 3600.0;  // [m/s]
 
-struct ManoeuvreChoice {
-  ManoeuvreType type;
-  const char* label;
-};
-constexpr ManoeuvreChoice kManoeuvreChoices[] = {{ManoeuvreType::kTurn, "turning circle"},
-                                                 {ManoeuvreType::kZigzag, "zigzag"},
-                                                 {ManoeuvreType::kPullout, "pull-out"},
-                                                 {ManoeuvreType::kSpiral, "direct spiral"},
-                                                 {ManoeuvreType::kRudderTable, "rudder table"},
-                                                 {ManoeuvreType::kStop, "stopping (crash stop)"}};
-
 // A section title over a rule (ImGui 1.86 has no SeparatorText).
 void SectionHeader(const char* title) {
   ImGui::Spacing();
@@ -152,77 +141,35 @@ void DrawModel(Session* s) {
   }
 }
 
-// The parameters of the manoeuvre type chosen (rudder and check angles and side, the spiral's
-// largest angle and hold, the rudder table file); true when one changed.
+// The controls of the manoeuvre type chosen, from its row (ManoeuvreTypes()): a slider per number of
+// its spec, the side of its first order, its file; true when one changed.
 bool DrawManoeuvreParameters(ManoeuvreInput* in) {
   bool changed = false;
-  float angle = static_cast<float>(in->rudder_deg);
-  float check = static_cast<float>(in->check_deg);
-  switch (in->type) {
-    case ManoeuvreType::kTurn:
-    case ManoeuvreType::kPullout:
-    case ManoeuvreType::kZigzag: {
-      ImGui::SetNextItemWidth(170);
-      if (ImGui::SliderFloat("rudder [deg]", &angle, 1.0f, 40.0f, "%.1f")) {
-        in->rudder_deg = std::round(angle * 10.0f) / 10.0;
-        changed = true;
-      }
-      if (in->type == ManoeuvreType::kZigzag) {
-        ImGui::SetNextItemWidth(170);
-        if (ImGui::SliderFloat("check [deg]", &check, 1.0f, 40.0f, "%.1f")) {
-          in->check_deg = std::round(check * 10.0f) / 10.0;
-          changed = true;
-        }
-      }
-      int side = in->side;
-      ImGui::RadioButton("starboard", &side, 1);
-      ImGui::SameLine();
-      ImGui::RadioButton("port", &side, -1);
-      if (side != in->side) {
-        in->side = side;
-        changed = true;
-      }
-      break;
+  const ManoeuvreTraits& row = TraitsOf(in->type);
+  for (const ManoeuvreParameter& p : row.parameters) {
+    float value = static_cast<float>(in->*p.value);
+    ImGui::SetNextItemWidth(170);
+    if (ImGui::SliderFloat(p.label, &value, p.min, p.max, p.format)) {
+      in->*p.value = std::round(value * p.per_unit) / static_cast<double>(p.per_unit);
+      changed = true;
     }
-    case ManoeuvreType::kSpiral: {
-      float max = static_cast<float>(in->spiral_max_deg);
-      float hold = static_cast<float>(in->spiral_hold_s);
-      ImGui::SetNextItemWidth(170);
-      if (ImGui::SliderFloat("largest [deg]", &max, 5.0f, 40.0f, "%.0f")) {
-        in->spiral_max_deg = std::round(max);
-        changed = true;
-      }
-      ImGui::SetNextItemWidth(170);
-      if (ImGui::SliderFloat("hold [s]", &hold, 100.0f, 1200.0f, "%.0f")) {
-        in->spiral_hold_s = std::round(hold);
-        changed = true;
-      }
-      break;
+  }
+  if (row.sided) {
+    int side = in->side;
+    ImGui::RadioButton("starboard", &side, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("port", &side, -1);
+    if (side != in->side) {
+      in->side = side;
+      changed = true;
     }
-    case ManoeuvreType::kStop: {
-      float rps = static_cast<float>(in->stop_rps);
-      float ramp = static_cast<float>(in->stop_ramp_s);
-      ImGui::SetNextItemWidth(170);
-      if (ImGui::SliderFloat("ordered n [rps]", &rps, -30.0f, 30.0f, "%.1f")) {
-        in->stop_rps = std::round(rps * 10.0f) / 10.0;
-        changed = true;
-      }
-      ImGui::SetNextItemWidth(170);
-      if (ImGui::SliderFloat("ramp [s]", &ramp, 0.0f, 60.0f, "%.0f")) {
-        in->stop_ramp_s = std::round(ramp);
-        changed = true;
-      }
-      break;
-    }
-    case ManoeuvreType::kRudderTable: {
-      ImGui::SetNextItemWidth(-1);
-      std::string file = in->table_file;
-      if (ImGui::InputTextWithHint("##table", "rudder table CSV (t_s,delta_deg)", &file,
-                                   ImGuiInputTextFlags_EnterReturnsTrue)) {
-        in->table_file = file;
-        changed = true;
-      }
-      break;
+  }
+  if (row.file_hint != nullptr) {
+    ImGui::SetNextItemWidth(-1);
+    std::string file = in->table_file;
+    if (ImGui::InputTextWithHint("##table", row.file_hint, &file, ImGuiInputTextFlags_EnterReturnsTrue)) {
+      in->table_file = file;
+      changed = true;
     }
   }
   return changed;
@@ -233,16 +180,11 @@ void DrawManoeuvre(Session* s) {
   UiState& ui = s->ui;
   ManoeuvreInput in = state.manoeuvre();
   bool changed = false;
-  const char* preview = "";
-  for (const ManoeuvreChoice& c : kManoeuvreChoices) {
-    if (c.type == in.type) preview = c.label;
-  }
   ImGui::SetNextItemWidth(170);
-  if (ImGui::BeginCombo("manoeuvre", preview)) {
-    for (const ManoeuvreChoice& c : kManoeuvreChoices) {
-      if (ImGui::Selectable(c.label, c.type == in.type)) {
-        in.type = c.type;
-        if (c.type == ManoeuvreType::kZigzag && in.rudder_deg > 20) in.rudder_deg = 10, in.check_deg = 10;
+  if (ImGui::BeginCombo("manoeuvre", TraitsOf(in.type).display_name)) {
+    for (const ManoeuvreTraits& row : ManoeuvreTypes()) {
+      if (ImGui::Selectable(row.display_name, row.type == in.type)) {
+        in.Choose(row.type);
         changed = true;
       }
     }

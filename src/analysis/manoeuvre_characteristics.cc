@@ -131,84 +131,107 @@ StoppingCharacteristics StoppingCharacteristicsOf(const Trajectory& run, double 
   return c;
 }
 
+void AnalyseTurning(const Trajectory& run, const ManoeuvreSpec& spec, double length, double approach_speed,
+                    std::string* text, ManoeuvreCharacteristics* out) {
+  TurningInput in;
+  in.side = spec.side;
+  in.length = length;
+  in.approach_speed = approach_speed;
+  in.rudder_deg = spec.rudder_deg;
+  TurningCharacteristics c;
+  ComputeTurning(run, in, TurningOptions(), &c);
+  const std::optional<double> L = length;
+  *text += Line("advance", c.advance, "m", 1.0, L) + Line("transfer", c.transfer, "m", 1.0, L) +
+           Line("tactical diameter", c.tactical_diameter, "m", 1.0, L) + Line("T90", c.t90, "s") +
+           Line("T180", c.t180, "s") + Line("steady turning diameter", c.steady_turning_diameter, "m", 1.0, L) +
+           Line("steady speed ratio", c.steady_speed_ratio, "") +
+           Line("steady drift angle", c.steady_drift, "deg", kRadToDeg) +
+           Line("max advance", c.max_advance, "m", 1.0, L) + Line("max transfer", c.max_transfer, "m", 1.0, L) +
+           Criteria(c.imo);
+  for (const auto& n : c.notes) *text += "  note: " + n + "\n";
+  out->turning = std::move(c);
+}
+
+void AnalyseZigzag(const Trajectory& run, const ManoeuvreSpec& spec, double length, double approach_speed,
+                   std::string* text, ManoeuvreCharacteristics* out) {
+  ZigzagInput in;
+  in.side = spec.side;
+  in.rudder_deg = spec.rudder_deg;
+  in.check_heading_deg = spec.check_deg;
+  in.length = length;
+  in.approach_speed = approach_speed;
+  ZigzagCharacteristics c;
+  ComputeZigzag(run, in, ZigzagOptions(), &c);
+  for (std::size_t k = 0; k < c.overshoots.size(); ++k) {
+    const std::string label = "overshoot " + std::to_string(k + 1);
+    *text += Line(label.c_str(), c.overshoots[k], "deg", kRadToDeg);
+  }
+  for (std::size_t k = 1; k < c.execute_times.size(); ++k) {
+    const std::string label = "execute " + std::to_string(k + 1) + " time";
+    *text += Line(label.c_str(), c.execute_times[k], "s");
+  }
+  *text += Line("initial turning time", c.initial_turning_time, "s") + Line("period", c.period, "s") +
+           Line("initial turning distance", c.initial_turning_distance, "m", 1.0, std::optional<double>(length)) +
+           Criteria(c.imo);
+  for (const auto& n : c.notes) *text += "  note: " + n + "\n";
+  out->zigzag = std::move(c);
+}
+
+void AnalysePullOut(const Trajectory& run, const ManoeuvreSpec& spec, double, double, std::string* text,
+                    ManoeuvreCharacteristics* out) {
+  PullOutInput in;
+  in.release_time = ReleaseTime(run, spec);
+  PullOutCharacteristics c;
+  ComputePullOut(run, in, PullOutOptions(), &c);
+  *text += Line("release time", c.release_time, "s") +
+           Line("yaw rate at release", c.initial_yaw_rate, "deg/s", kRadToDeg) +
+           Line("residual yaw rate", c.residual_yaw_rate, "deg/s", kRadToDeg) +
+           Line("decay time constant", c.time_constant, "s");
+  for (const auto& n : c.notes) *text += "  note: " + n + "\n";
+  out->pull_out = std::move(c);
+}
+
+void AnalyseSpiral(const Trajectory& run, const ManoeuvreSpec& spec, double length, double approach_speed,
+                   std::string* text, ManoeuvreCharacteristics* out) {
+  out->spiral = SpiralCharacteristicsOf(run, spec, length, approach_speed, text);
+}
+
+void AnalyseStopping(const Trajectory& run, const ManoeuvreSpec&, double length, double approach_speed,
+                     std::string* text, ManoeuvreCharacteristics* out) {
+  out->stopping = StoppingCharacteristicsOf(run, length, approach_speed, text);
+}
+
+void AnalyseRudderTable(const Trajectory& run, const ManoeuvreSpec&, double, double, std::string* text,
+                        ManoeuvreCharacteristics* out) {
+  RudderTableCharacteristics table;
+  table.duration = run.t.back() - run.t.front();
+  if (run.Has(Channel::kPsi)) table.final_heading_change = run[Channel::kPsi].back() - run[Channel::kPsi].front();
+  *text += "  rudder table: no standard characteristics; see the run CSV\n";
+  out->rudder_table = table;
+}
+
+// The analysis of each kind of characteristics; a manoeuvre's row names its kind (ManoeuvreTraits).
+struct Analysis {
+  CharacteristicsKind kind;
+  void (*compute)(const Trajectory& run, const ManoeuvreSpec& spec, double length, double approach_speed,
+                  std::string* text, ManoeuvreCharacteristics* out);
+};
+constexpr Analysis kAnalyses[] = {
+    {CharacteristicsKind::kTurning, AnalyseTurning},   {CharacteristicsKind::kZigzag, AnalyseZigzag},
+    {CharacteristicsKind::kPullOut, AnalysePullOut},   {CharacteristicsKind::kSpiral, AnalyseSpiral},
+    {CharacteristicsKind::kStopping, AnalyseStopping}, {CharacteristicsKind::kRudderTable, AnalyseRudderTable}};
+
 }  // namespace
 
 ManoeuvreCharacteristics ComputeCharacteristics(const Trajectory& run, const ManoeuvreSpec& spec, double length,
                                                 double approach_speed, std::string* text) {
   text->clear();
   ManoeuvreCharacteristics out;
-  switch (spec.type) {
-    case ManoeuvreType::kTurn: {
-      TurningInput in;
-      in.side = spec.side;
-      in.length = length;
-      in.approach_speed = approach_speed;
-      in.rudder_deg = spec.rudder_deg;
-      TurningCharacteristics c;
-      ComputeTurning(run, in, TurningOptions(), &c);
-      const std::optional<double> L = length;
-      *text += Line("advance", c.advance, "m", 1.0, L) + Line("transfer", c.transfer, "m", 1.0, L) +
-               Line("tactical diameter", c.tactical_diameter, "m", 1.0, L) + Line("T90", c.t90, "s") +
-               Line("T180", c.t180, "s") + Line("steady turning diameter", c.steady_turning_diameter, "m", 1.0, L) +
-               Line("steady speed ratio", c.steady_speed_ratio, "") +
-               Line("steady drift angle", c.steady_drift, "deg", kRadToDeg) +
-               Line("max advance", c.max_advance, "m", 1.0, L) + Line("max transfer", c.max_transfer, "m", 1.0, L) +
-               Criteria(c.imo);
-      for (const auto& n : c.notes) *text += "  note: " + n + "\n";
-      out.turning = std::move(c);
-      return out;
-    }
-    case ManoeuvreType::kZigzag: {
-      ZigzagInput in;
-      in.side = spec.side;
-      in.rudder_deg = spec.rudder_deg;
-      in.check_heading_deg = spec.check_deg;
-      in.length = length;
-      in.approach_speed = approach_speed;
-      ZigzagCharacteristics c;
-      ComputeZigzag(run, in, ZigzagOptions(), &c);
-      for (std::size_t k = 0; k < c.overshoots.size(); ++k) {
-        const std::string label = "overshoot " + std::to_string(k + 1);
-        *text += Line(label.c_str(), c.overshoots[k], "deg", kRadToDeg);
-      }
-      for (std::size_t k = 1; k < c.execute_times.size(); ++k) {
-        const std::string label = "execute " + std::to_string(k + 1) + " time";
-        *text += Line(label.c_str(), c.execute_times[k], "s");
-      }
-      *text += Line("initial turning time", c.initial_turning_time, "s") + Line("period", c.period, "s") +
-               Line("initial turning distance", c.initial_turning_distance, "m", 1.0, std::optional<double>(length)) +
-               Criteria(c.imo);
-      for (const auto& n : c.notes) *text += "  note: " + n + "\n";
-      out.zigzag = std::move(c);
-      return out;
-    }
-    case ManoeuvreType::kPullout: {
-      PullOutInput in;
-      in.release_time = ReleaseTime(run, spec);
-      PullOutCharacteristics c;
-      ComputePullOut(run, in, PullOutOptions(), &c);
-      *text += Line("release time", c.release_time, "s") +
-               Line("yaw rate at release", c.initial_yaw_rate, "deg/s", kRadToDeg) +
-               Line("residual yaw rate", c.residual_yaw_rate, "deg/s", kRadToDeg) +
-               Line("decay time constant", c.time_constant, "s");
-      for (const auto& n : c.notes) *text += "  note: " + n + "\n";
-      out.pull_out = std::move(c);
-      return out;
-    }
-    case ManoeuvreType::kSpiral:
-      out.spiral = SpiralCharacteristicsOf(run, spec, length, approach_speed, text);
-      return out;
-    case ManoeuvreType::kStop:
-      out.stopping = StoppingCharacteristicsOf(run, length, approach_speed, text);
-      return out;
-    case ManoeuvreType::kRudderTable: {
-      RudderTableCharacteristics table;
-      table.duration = run.t.back() - run.t.front();
-      if (run.Has(Channel::kPsi)) table.final_heading_change = run[Channel::kPsi].back() - run[Channel::kPsi].front();
-      *text += "  rudder table: no standard characteristics; see the run CSV\n";
-      out.rudder_table = table;
-      return out;
-    }
+  const CharacteristicsKind kind = TraitsOf(spec.type).characteristics;
+  for (const Analysis& a : kAnalyses) {
+    if (a.kind != kind) continue;
+    a.compute(run, spec, length, approach_speed, text, &out);
+    return out;
   }
   out.rudder_table = RudderTableCharacteristics();
   return out;

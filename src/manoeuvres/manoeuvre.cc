@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
+#include "shipfit/characteristics/characteristics.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
 #include "shipfit/trials/trajectory.h"
@@ -27,15 +29,38 @@ double Number(const std::string& text, const std::string& field, const char* wha
 }  // namespace
 
 const std::vector<ManoeuvreTraits>& ManoeuvreTypes() {
+  using F = ManoeuvreForm;
+  using S = ManoeuvreSpec;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const ManoeuvreParameter rudder35{"rudder [deg]", 1.0f, 40.0f, 10.0f, "%.1f", 35.0, &F::rudder_deg, &S::rudder_deg};
+  const ManoeuvreParameter rudder10{"rudder [deg]", 1.0f, 40.0f, 10.0f, "%.1f", 10.0, &F::rudder_deg, &S::rudder_deg};
+  const ManoeuvreParameter check{"check [deg]", 1.0f, 40.0f, 10.0f, "%.1f", 10.0, &F::check_deg, &S::check_deg};
+  const ManoeuvreParameter largest{"largest [deg]", 5.0f, 40.0f, 1.0f, "%.0f", 25.0, &F::spiral_max_deg,
+                                   &S::spiral_max_deg};
+  const ManoeuvreParameter hold{"hold [s]", 100.0f, 1200.0f, 1.0f, "%.0f", 600.0, &F::spiral_hold_s, &S::spiral_hold_s};
+  const ManoeuvreParameter rps{"ordered n [rps]", -30.0f, 30.0f, 10.0f, "%.1f", -8.0, &F::stop_rps,
+                               &S::stop_revolutions};
+  const ManoeuvreParameter ramp{"ramp [s]", 0.0f, 60.0f, 1.0f, "%.0f", 5.0, &F::stop_ramp_s, &S::stop_ramp_s};
+  using K = CharacteristicsKind;
+  using G = ManoeuvreFigure;
+  // type, display name, grammar, has characteristics, analysis, default metrics, parameters, sided,
+  // file hint, reset above, closed loop, names the trial, figure.
   static const std::vector<ManoeuvreTraits> table = {
-      {ManoeuvreType::kTurn, "turn:ANGLE", true, {"advance_m", "transfer_m", "t90_s", "t180_s", "tactical_diameter_m"}},
-      {ManoeuvreType::kZigzag, "zigzag:ANGLE/CHECK", true,
-       {"overshoots_deg_1", "overshoots_deg_2", "initial_turning_time_s", "period_s"}},
-      {ManoeuvreType::kPullout, "pullout:ANGLE", true, {"residual_yaw_rate_degps", "time_constant_s"}},
-      {ManoeuvreType::kSpiral, "spiral[:MAX/HOLD_S]", false, {}},
-      {ManoeuvreType::kRudderTable, "rudder:FILE.csv", false, {}},
-      {ManoeuvreType::kStop, "stop:N_RPS/RAMP_S", true,
-       {"head_reach_m", "track_reach_m", "lateral_deviation_m", "time_to_stop_s"}},
+      {ManoeuvreType::kTurn, "turning circle", "turn:ANGLE", true, K::kTurning,
+       {"advance_m", "transfer_m", "t90_s", "t180_s", "tactical_diameter_m"}, {rudder35}, true, nullptr, kNever,
+       false, true, G::kTrack},
+      {ManoeuvreType::kZigzag, "zigzag", "zigzag:ANGLE/CHECK", true, K::kZigzag,
+       {"overshoots_deg_1", "overshoots_deg_2", "initial_turning_time_s", "period_s"}, {rudder10, check}, true,
+       nullptr, 20.0, true, true, G::kZigzag},
+      {ManoeuvreType::kPullout, "pull-out", "pullout:ANGLE", true, K::kPullOut,
+       {"residual_yaw_rate_degps", "time_constant_s"}, {rudder35}, true, nullptr, kNever, false, true, G::kNone},
+      {ManoeuvreType::kSpiral, "direct spiral", "spiral[:MAX/HOLD_S]", false, K::kSpiral, {}, {largest, hold}, false,
+       nullptr, kNever, false, true, G::kNone},
+      {ManoeuvreType::kRudderTable, "rudder table", "rudder:FILE.csv", false, K::kRudderTable, {}, {}, false,
+       "rudder table CSV (t_s,delta_deg)", kNever, false, false, G::kNone},
+      {ManoeuvreType::kStop, "stopping (crash stop)", "stop:N_RPS/RAMP_S", true, K::kStopping,
+       {"head_reach_m", "track_reach_m", "lateral_deviation_m", "time_to_stop_s"}, {rps, ramp}, false, nullptr,
+       kNever, false, true, G::kNone},
   };
   return table;
 }
@@ -45,6 +70,35 @@ const ManoeuvreTraits& TraitsOf(ManoeuvreType type) {
     if (t.type == type) return t;
   }
   return ManoeuvreTypes().front();
+}
+
+std::string ManoeuvreForm::Spec() const {
+  const ManoeuvreTraits& row = TraitsOf(type);
+  std::string text = EnumToString(kManoeuvreTypeTable, type);
+  if (row.file_hint != nullptr) return text + ":" + table_file;
+  for (std::size_t i = 0; i < row.parameters.size(); ++i) {
+    double v = this->*row.parameters[i].value;
+    if (i == 0 && row.sided && side < 0) v = -v;
+    text += (i == 0 ? ":" : "/") + FormatDouble(v);
+  }
+  return text;
+}
+
+ManoeuvreForm ManoeuvreForm::FromSpec(const ManoeuvreSpec& spec) {
+  ManoeuvreForm form;
+  form.type = spec.type;
+  form.side = spec.side >= 0 ? 1 : -1;
+  const ManoeuvreTraits& row = TraitsOf(spec.type);
+  for (const ManoeuvreParameter& p : row.parameters) form.*p.value = spec.*p.parsed;
+  if (row.file_hint != nullptr) form.table_file = spec.table_file;
+  return form;
+}
+
+void ManoeuvreForm::Choose(ManoeuvreType chosen) {
+  type = chosen;
+  const ManoeuvreTraits& row = TraitsOf(chosen);
+  if (row.parameters.empty() || !(this->*row.parameters.front().value > row.reset_above)) return;
+  for (const ManoeuvreParameter& p : row.parameters) this->*p.value = p.default_value;
 }
 
 ManoeuvreSpec ManoeuvreSpec::Parse(const std::string& text) {

@@ -1,1 +1,1 @@
-shipfit_add_library(prediction SOURCES predict.cc DEPS shipfit::manoeuvres shipfit::analysis)
+shipfit_add_library(prediction SOURCES predict.cc trial_manoeuvre.cc DEPS shipfit::manoeuvres shipfit::analysis)

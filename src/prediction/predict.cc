@@ -12,6 +12,7 @@
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
 #include "shipfit/manoeuvres/simulate.h"
+#include "shipfit/prediction/trial_manoeuvre.h"
 
 namespace shipfit {
 
@@ -620,40 +621,15 @@ std::size_t PredictionStart(const Model& model, const Trajectory& trial, const s
   return i0;
 }
 
-// The trial's manoeuvre (from its '# manoeuvre:' comment, else recognised from the rudder) and its execute
-// time; both are recorded in *result.
-std::optional<ManoeuvreSpec> TrialManoeuvre(const Trajectory& trial, TrialPrediction* result) {
-  std::optional<ManoeuvreSpec> spec;
-  result->manoeuvre_source = "none";
-  const std::string comment = trial.Comment("manoeuvre");
-  if (!comment.empty()) {
-    try {
-      ManoeuvreSpec s = ManoeuvreSpec::Parse(comment);
-      if (s.type != ManoeuvreType::kRudderTable) {
-        spec = s;
-        result->manoeuvre_source = "comment";
-      }
-    } catch (const InputError& e) {
-      result->notes.push_back("'# manoeuvre: " + comment + "' not used: " + e.what());
-    }
-  }
-  double recognised_exec = kNaN;
-  std::optional<ManoeuvreSpec> recognised = RecogniseManoeuvre(trial, &recognised_exec);
-  if (!spec && recognised) {
-    spec = recognised;
-    result->manoeuvre_source = "recognised from the rudder";
-  }
-  if (spec) result->manoeuvre = spec->text;
-  double t_exec = trial.t.front();
-  if (trial.execute_time) {
-    t_exec = *trial.execute_time;
-  } else if (trial.t.front() <= 0.0 && 0.0 <= trial.t.back()) {
-    t_exec = 0.0;
-  } else if (recognised) {
-    t_exec = recognised_exec;
-  }
-  result->execute_time = t_exec;
-  return spec;
+// The trial's manoeuvre (ManoeuvreOfTrial: its '# manoeuvre:' comment, else recognised from the rudder) and its
+// execute time; both are recorded in *result.
+std::optional<ManoeuvreSpec> PredictionManoeuvre(const Trajectory& trial, TrialPrediction* result) {
+  const TrialManoeuvre m = ManoeuvreOfTrial(trial, ManoeuvreLookup::kCommentElseRudder);
+  if (!m.error.empty()) result->notes.push_back("'# manoeuvre: " + m.comment + "' not used: " + m.error);
+  result->manoeuvre_source = m.source;
+  result->manoeuvre = m.text;
+  result->execute_time = m.execute_time;
+  return m.spec;
 }
 
 // The recorded rudder as a rudder table to replay.
@@ -834,7 +810,7 @@ TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, con
   const ModelState<double> x0 = MeasuredState(trial, t0, options.initial_window, file);
   result.initial_state = x0;
   const double length = model.length();
-  const std::optional<ManoeuvreSpec> spec = TrialManoeuvre(trial, &result);
+  const std::optional<ManoeuvreSpec> spec = PredictionManoeuvre(trial, &result);
   const double t_exec = result.execute_time;
 
   // Inputs, envelope and simulation settings.
@@ -849,7 +825,7 @@ TrialPrediction PredictOne(const Model& model, const PredictionTrial& input, con
   config.rudder_as_recorded = RudderAsRecorded(model, rudder, options);
   const ManoeuvreSpec table = RudderTable(model, rudder, file, options, config.rudder_as_recorded);
 
-  const bool closed = options.closed_loop == ClosedLoop::kAuto && spec && spec->type == ManoeuvreType::kZigzag;
+  const bool closed = options.closed_loop == ClosedLoop::kAuto && spec && TraitsOf(spec->type).closed_loop;
   result.mode = closed ? "closed_loop" : "replay";
   PredictionRun sim{model, config, file, &result.notes, {}, {}};
   if (closed && t_exec > t0 + 1e-9) {

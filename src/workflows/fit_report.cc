@@ -7,6 +7,7 @@
 #include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
+#include "shipfit/prediction/trial_manoeuvre.h"
 #include "shipfit/version.h"
 #include "shipfit/workflows/fit.h"
 
@@ -87,7 +88,7 @@ Json TrialJson(const Model& model, const Trial& trial, const TrialReport& tr) {
   t.Set("divergence_time_s", tr.diverged ? Json(tr.divergence_time) : Json());
   t.Set("divergence_reason", tr.diverged ? Json(tr.divergence_reason) : Json());
   // Characteristics measured vs re-simulated, when the trial names its manoeuvre.
-  const std::string spec_text = trial.data.Comment("manoeuvre");
+  const std::string spec_text = ManoeuvreOfTrial(trial.data, ManoeuvreLookup::kCommentText).text;
   if (!spec_text.empty()) {
     try {
       const ManoeuvreSpec spec = ManoeuvreSpec::Parse(spec_text);

@@ -11,6 +11,7 @@
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/text.h"
+#include "shipfit/prediction/trial_manoeuvre.h"
 
 namespace shipfit {
 
@@ -217,7 +218,7 @@ StudyTrial ReadTrial(const Reader& r, const tinyxml2::XMLElement* e, const Study
   t.label = r.Get(e, "label");
   if (t.label.empty()) t.label = fs::path(t.file).stem().string();
   std::string spec = r.Get(e, "manoeuvre");
-  if (spec.empty()) spec = Trim(t.data.Comment("manoeuvre"));
+  if (spec.empty()) spec = ManoeuvreOfTrial(t.data, ManoeuvreLookup::kCommentText).text;
   if (spec.empty()) {
     r.Fail(e, "trial '" + t.file + "' names no manoeuvre: give manoeuvre=\"turn:35\" (or a '# manoeuvre:' comment)");
   }

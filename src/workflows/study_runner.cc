@@ -15,6 +15,7 @@
 #include "shipfit/core/text.h"
 #include "shipfit/manoeuvres/simulate.h"
 #include "shipfit/prediction/predict.h"
+#include "shipfit/prediction/trial_manoeuvre.h"
 #include "shipfit/workflows/analysis.h"
 #include "shipfit/workflows/crossval.h"
 #include "shipfit/workflows/fit.h"
@@ -233,7 +234,9 @@ void RunPredictions(const Run& run) {
       PredictionOptions options;
       DefaultInputs(*c->db_model, &options.inputs);
       Trajectory data = t.data;
-      if (data.Comment("manoeuvre").empty()) data.comments.push_back("manoeuvre: " + t.spec.text);
+      if (ManoeuvreOfTrial(data, ManoeuvreLookup::kCommentText).comment.empty()) {
+        data.comments.push_back("manoeuvre: " + t.spec.text);
+      }
       const std::vector<PredictionTrial> one = {{t.file, data}};
       PredictionSummary db_summary;
       Predict(*c->db_model, one, options, &db_summary);
@@ -360,7 +363,9 @@ void RunCrossval(const Run& run, const StudyCrossval& a) {
   std::vector<PredictionTrial> trials;
   for (std::size_t k : a.trials) {
     Trajectory data = s.trials[k].data;
-    if (data.Comment("manoeuvre").empty()) data.comments.push_back("manoeuvre: " + s.trials[k].spec.text);
+    if (ManoeuvreOfTrial(data, ManoeuvreLookup::kCommentText).comment.empty()) {
+      data.comments.push_back("manoeuvre: " + s.trials[k].spec.text);
+    }
     trials.push_back({s.trials[k].path, std::move(data)});
   }
   const auto start = std::chrono::steady_clock::now();

@@ -71,10 +71,7 @@ const double* Find(const StepRun& run, const std::string& name) {
 // in the step the kink falls rather than smoothly on h (docs/verification.md §10). Empty when the
 // first order never saturates the rate or the manoeuvre has no single first order.
 std::optional<double> RateLimitEnd(const Model& model, const ManoeuvreSpec& spec) {
-  if (spec.type != ManoeuvreType::kTurn && spec.type != ManoeuvreType::kZigzag &&
-      spec.type != ManoeuvreType::kPullout) {
-    return std::nullopt;
-  }
+  if (!TraitsOf(spec.type).sided) return std::nullopt;
   const double order = std::min(DegToRad(spec.rudder_deg), model.rudder_max());
   const double rate = model.rudder_rate_max();
   const double t = (order - model.rudder_time_constant() * rate) / rate;

@@ -14,6 +14,7 @@
 #include "shipfit/core/text.h"
 #include "shipfit/manoeuvres/manoeuvre.h"
 #include "shipfit/plotting/plots.h"
+#include "shipfit/prediction/trial_manoeuvre.h"
 #include "shipfit/trials/trajectory.h"
 
 namespace shipfit::tools {
@@ -165,10 +166,12 @@ int RunPlot(const PlotArgs& args) {
   }
   std::vector<Trajectory> trials;
   for (const std::string& f : args.trials) trials.push_back(ReadDrawn(f, "--trial"));
-  const std::string spec_text = !args.manoeuvre.empty() ? args.manoeuvre : run.Comment("manoeuvre");
+  const std::string spec_text =
+      !args.manoeuvre.empty() ? args.manoeuvre : ManoeuvreOfTrial(run, ManoeuvreLookup::kCommentText).text;
   std::optional<ManoeuvreSpec> spec;
   if (!spec_text.empty()) spec = ManoeuvreSpec::Parse(spec_text);
-  if (kind.empty()) kind = spec && spec->type == ManoeuvreType::kZigzag ? "zigzag" : "trajectory";
+  const ManoeuvreFigure figure = spec ? TraitsOf(spec->type).figure : ManoeuvreFigure::kNone;
+  if (kind.empty()) kind = figure == ManoeuvreFigure::kZigzag ? "zigzag" : "trajectory";
 
   const RunScale scale = ScaleOf(args, run);
   const double length = scale.length, beam = scale.beam, u0 = scale.u0;
@@ -177,7 +180,7 @@ int RunPlot(const PlotArgs& args) {
   if ((kind == "trajectory" || kind == "zigzag") && !(length > 0)) {
     throw InputError(args.run + ": the ship length is unknown (no '# L_m:' comment): give --ship FILE or --length L");
   }
-  if (kind == "zigzag" && (!spec || spec->type != ManoeuvreType::kZigzag)) {
+  if (kind == "zigzag" && figure != ManoeuvreFigure::kZigzag) {
     throw InputError(args.run + ": --kind zigzag needs a zigzag run (its manoeuvre is '" + spec_text +
                      "'; give --manoeuvre zigzag:A/B)");
   }

@@ -101,7 +101,8 @@ std::string ManoeuvreFigures(Context* c, const std::vector<plot::TrackSeries>& s
       break;
     }
   }
-  if (spec.type == ManoeuvreType::kTurn && series[0].data->Has(Channel::kX)) {
+  const ManoeuvreFigure figure = TraitsOf(spec.type).figure;
+  if (figure == ManoeuvreFigure::kTrack && series[0].data->Has(Channel::kX)) {
     plot::TrajectoryPlotOptions o;
     o.title = what;
     o.subtitle = ship;
@@ -111,7 +112,7 @@ std::string ManoeuvreFigures(Context* c, const std::vector<plot::TrackSeries>& s
                         "Track of the " + Esc(spec.Describe()) + " (" + legend +
                             "), ship outlines to scale, rudder execute, 90\xC2\xB0 and 180\xC2\xB0 points, advance, "
                             "transfer and tactical diameter of the database prediction, IMO limits.");
-  } else if (spec.type == ManoeuvreType::kZigzag) {
+  } else if (figure == ManoeuvreFigure::kZigzag) {
     plot::ZigzagPlotOptions o;
     o.title = what;
     o.subtitle = ship;

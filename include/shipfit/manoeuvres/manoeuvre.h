@@ -19,6 +19,8 @@
 
 namespace shipfit {
 
+enum class CharacteristicsKind;  // shipfit/characteristics/characteristics.h
+
 enum class ManoeuvreType { kTurn, kZigzag, kPullout, kSpiral, kRudderTable, kStop };
 constexpr EnumEntry<ManoeuvreType> kManoeuvreTypeTable[] = {{ManoeuvreType::kTurn, "turn"},
                                                             {ManoeuvreType::kZigzag, "zigzag"},
@@ -26,17 +28,6 @@ constexpr EnumEntry<ManoeuvreType> kManoeuvreTypeTable[] = {{ManoeuvreType::kTur
                                                             {ManoeuvreType::kSpiral, "spiral"},
                                                             {ManoeuvreType::kRudderTable, "rudder"},
                                                             {ManoeuvreType::kStop, "stop"}};
-
-// One row per manoeuvre type: its spec grammar, whether it has standard characteristics (and so
-// IMO checks, plots' dimension lines, validation), and the metrics validation compares by default.
-struct ManoeuvreTraits {
-  ManoeuvreType type;
-  const char* grammar;
-  bool has_characteristics;
-  std::vector<std::string> default_metrics;
-};
-const std::vector<ManoeuvreTraits>& ManoeuvreTypes();
-const ManoeuvreTraits& TraitsOf(ManoeuvreType type);
 
 struct ManoeuvreSpec {
   std::string text;             // as given
@@ -61,6 +52,67 @@ struct ManoeuvreSpec {
   static ManoeuvreSpec Parse(const std::string& text);
   std::string Describe() const;
 };
+
+// The manoeuvre as a form edits it (the GUI's controls): every type's numbers at once, so that a value
+// survives a change of type; Spec() writes the text of the chosen type from its row's parameters.
+struct ManoeuvreForm {
+  ManoeuvreType type = ManoeuvreType::kTurn;
+  double rudder_deg = 35.0;      // magnitude of the rudder order (turn, zigzag, pull-out)
+  int side = 1;                  // +1 first order to starboard, -1 to port
+  double check_deg = 10.0;       // zigzag check heading change
+  double spiral_max_deg = 25.0;  // spiral: largest rudder angle
+  double spiral_hold_s = 600.0;  // spiral: hold time of each step
+  std::string table_file;        // rudder table CSV (t_s,delta_deg)
+  double stop_rps = -8.0;        // stopping: ordered revolutions [1/s]
+  double stop_ramp_s = 5.0;      // stopping: time to reach them [s]
+
+  std::string Spec() const;  // "turn:35", "zigzag:-10/10", "spiral:25/600", "rudder:FILE"
+  // The form of a parsed spec: its type's numbers and side; the others take the form's defaults.
+  static ManoeuvreForm FromSpec(const ManoeuvreSpec& spec);
+  // Chooses `type`: when its first number exceeds the row's reset_above, its numbers take their defaults.
+  void Choose(ManoeuvreType type);
+};
+
+// One number of a manoeuvre type's spec text, as a form edits it.
+struct ManoeuvreParameter {
+  const char* label;              // the control's label, "rudder [deg]"
+  float min, max;                 // the control's range
+  float per_unit;                 // an edited value is rounded to 1/per_unit (10: to 0.1)
+  const char* format;             // the control's printf format, "%.1f"
+  double default_value;           // when the type is chosen (ManoeuvreForm::Choose)
+  double ManoeuvreForm::*value;   // where the form keeps it
+  double ManoeuvreSpec::*parsed;  // where Parse puts it (a sided angle: its magnitude)
+};
+
+// The figure the study report draws of a run beside its time histories; `shipfit plot` draws a
+// zigzag's by default, else the trajectory.
+enum class ManoeuvreFigure { kNone, kTrack, kZigzag };
+
+// One row per manoeuvre type: everything the code outside src/manoeuvres asks of a kind.
+struct ManoeuvreTraits {
+  ManoeuvreType type;
+  const char* display_name;  // as the GUI lists it: "turning circle"
+  const char* grammar;       // "zigzag:ANGLE/CHECK"
+  // Whether it has standard characteristics (and so IMO checks, plots' dimension lines, validation),
+  // which analysis computes its characteristics (analysis/manoeuvre_characteristics.cc), and the
+  // metrics validation compares by default.
+  bool has_characteristics;
+  CharacteristicsKind characteristics;
+  std::vector<std::string> default_metrics;
+  // The spec text is NAME[:ARGUMENT] (NAME from kManoeuvreTypeTable): the parameters' values
+  // '/'-separated, the first signed by the side when `sided`; or a file when file_hint is set.
+  std::vector<ManoeuvreParameter> parameters;
+  bool sided;             // the first parameter is the rudder angle of a first order to a side, held
+  const char* file_hint;  // the argument is a file (the GUI's hint), or nullptr
+  double reset_above;     // ManoeuvreForm::Choose: the first parameter's largest kept value
+  bool closed_loop;       // its orders switch on the heading (checks): prediction runs it closed on it
+  // Whether a trial's '# manoeuvre: NAME:...' comment of this type names what the trial did (a rudder
+  // table names only a file of orders: prediction recognises the manoeuvre from the record's rudder).
+  bool names_trial;
+  ManoeuvreFigure figure;
+};
+const std::vector<ManoeuvreTraits>& ManoeuvreTypes();
+const ManoeuvreTraits& TraitsOf(ManoeuvreType type);
 
 }  // namespace shipfit
 
