@@ -522,6 +522,7 @@ bool AppState::SetManoeuvreSpec(const std::string& text) {
 void AppState::BuildModel() {
   model_dirty_ = false;
   model_.reset();
+  model_subject_.reset();
   model_error_.clear();
   const Ship* s = ship();
   const CoefficientSet* cs = set();
@@ -530,20 +531,18 @@ void AppState::BuildModel() {
     return;
   }
   try {
-    ModelOptions options;
-    options.drift_correction = settings_.drift_correction;
+    FitSubject subject{*s, *cs, ModelOptions()};
+    subject.model.drift_correction = settings_.drift_correction;
     const char* linear_model = cs->family().LinearModel();  // the family's linear-terms-only variant
     if (settings_.equations == EquationSet::kLinearTerms && linear_model != nullptr) {
-      CoefficientSet linear = *cs;
-      linear.coefficients.clear();
+      subject.set.coefficients.clear();
       for (const Coefficient& c : cs->coefficients) {
-        if (c.term.IsLinear()) linear.coefficients.push_back(c);
+        if (c.term.IsLinear()) subject.set.coefficients.push_back(c);
       }
-      linear.model = linear_model;
-      model_ = shipfit::BuildModel(*s, linear, options);
-    } else {
-      model_ = shipfit::BuildModel(*s, *cs, options);
+      subject.set.model = linear_model;
     }
+    model_ = shipfit::BuildModel(subject.ship, subject.set, subject.model);
+    model_subject_ = std::make_unique<FitSubject>(std::move(subject));
   } catch (const std::exception& e) {
     model_error_ = e.what();
     model_.reset();
@@ -553,6 +552,11 @@ void AppState::BuildModel() {
 const Model* AppState::model() {
   if (model_dirty_) BuildModel();
   return model_.get();
+}
+
+const FitSubject* AppState::model_subject() {
+  if (model_dirty_) BuildModel();
+  return model_subject_.get();
 }
 
 const std::string& AppState::model_error() {

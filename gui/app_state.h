@@ -44,6 +44,7 @@
 #include "shipfit/manoeuvres/simulate.h"
 #include "shipfit/models/model.h"
 #include "shipfit/trials/trajectory.h"
+#include "shipfit/workflows/fit.h"
 #include "shipfit/workflows/write_back.h"
 
 namespace shipfit::gui {
@@ -200,6 +201,10 @@ class AppState {
   // parameters with the working values, in shipfit's internal convention.
   const Model* model();
   std::shared_ptr<const Model> shared_model() { model(); return model_; }
+  // What the model is built from, by value: the ship, the working set with its edited values (or its
+  // linear-terms variant) and the model options; the subject of the fit (RunFitWorkflow). Null
+  // when there is no model.
+  const FitSubject* model_subject();
   const std::string& model_error();
   std::vector<double> Parameters();
   SimulationConfig Config() const;
@@ -242,6 +247,7 @@ class AppState {
 
   bool model_dirty_ = true;
   std::shared_ptr<const Model> model_;
+  std::unique_ptr<FitSubject> model_subject_;  // what model_ was built from
   std::string model_error_;
   std::vector<std::string> model_names_;  // the model's coefficient names (the set, or its linear terms)
 

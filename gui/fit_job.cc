@@ -84,8 +84,7 @@ bool FitJob::Start(AppState* state, const FitSetup& setup) {
     return false;
   }
   Request request;
-  request.model = state->shared_model();
-  request.ship = *state->ship();
+  request.subject = *state->model_subject();
   request.simulation = state->Config();
   request.current_spec = state->spec();
   FitOutcome outcome;
@@ -99,19 +98,26 @@ bool FitJob::Start(AppState* state, const FitSetup& setup) {
     log.Error(std::string("fit: ") + e.what());
     return false;
   }
-  request.config.free.assign(setup.free.begin(), setup.free.end());
-  request.options.shooting = setup.shooting;
-  request.options.segment_length = setup.segment_length;
-  request.options.max_iterations = setup.max_iterations;
-  request.options.verbose = false;
-  request.options.threads = 1;
+  // The workflow's text settings for the Fit tab's: the free list (in name order), no physical
+  // ranges as bounds, the shooting of the tab; the defaults otherwise.
+  FitWorkflowOptions& options = request.options;
+  IdentificationOptions& identification = options.identification;
+  for (const std::string& name : setup.free) options.setup.free += (options.setup.free.empty() ? "" : ",") + name;
+  options.setup.default_bounds = false;
+  identification.shooting = setup.shooting;
+  identification.segment_length = setup.segment_length;
+  identification.max_iterations = setup.max_iterations;
+  identification.verbose = false;
+  identification.threads = 1;
+  options.setup.shooting = ShootingToString(identification);
+  options.tool = "shipfit-gui";
   std::string why;
-  if (!request.options.IsValid(&why)) {
+  if (!identification.IsValid(&why)) {
     log.Error("fit: " + why);
     return false;
   }
-  request.options.cancel = [this] { return cancel_.load(); };
-  request.options.progress = [this](int iteration, double cost) {
+  identification.cancel = [this] { return cancel_.load(); };
+  identification.progress = [this](int iteration, double cost) {
     if (iteration == 0) stage_.fetch_add(1);
     iteration_.store(iteration);
     cost_.store(cost);
@@ -136,9 +142,7 @@ bool FitJob::Start(AppState* state, const FitSetup& setup) {
   start_time_.store(Now());
   end_time_.store(-1.0);
   running_.store(true);
-  std::string free_list;
-  for (const std::string& name : setup.free) free_list += (free_list.empty() ? "" : ",") + name;
-  log.Info("fit started: " + std::to_string(setup.free.size()) + " free (" + free_list + "), " +
+  log.Info("fit started: " + std::to_string(setup.free.size()) + " free (" + options.setup.free + "), " +
            std::to_string(setup.trial_files.size()) + " trial(s)");
   thread_ = std::thread(&FitJob::Run, this, std::move(request), std::move(outcome));
   return true;
@@ -146,22 +150,27 @@ bool FitJob::Start(AppState* state, const FitSetup& setup) {
 
 void FitJob::Run(Request request, FitOutcome outcome) {
   outcome.fitted = outcome.start;
+  FitWorkflowResult result;
   try {
-    Identify(*request.model, request.trials, request.config, request.options, &outcome.fitted, &outcome.summary);
+    RunFitWorkflow(request.subject, request.trials, request.options, &result);
     outcome.ok = true;
   } catch (const std::exception& e) {
     outcome.error = e.what();
   }
   outcome.cancelled = cancel_.load();
+  outcome.summary = std::move(result.summary);
   if (outcome.ok) {
-    outcome.values = FittedCoefficients(*request.model, outcome.summary);
+    outcome.fitted = std::move(result.parameters);
+    outcome.values = std::move(result.fitted);
+    outcome.report = std::move(result.report);
     // Before/after comparison on the first trial's manoeuvre.
     try {
       const std::string text = Trim(request.trials.front().data.Comment("manoeuvre"));
       const ManoeuvreSpec spec = text.empty() ? request.current_spec : ManoeuvreSpec::Parse(text);
       outcome.comparison_manoeuvre = spec.text;
-      outcome.before = AppState::SimulateRun(*request.model, outcome.start, spec, request.simulation, request.ship);
-      outcome.after = AppState::SimulateRun(*request.model, outcome.fitted, spec, request.simulation, request.ship);
+      const Model& model = *result.model;
+      outcome.before = AppState::SimulateRun(model, outcome.start, spec, request.simulation, request.subject.ship);
+      outcome.after = AppState::SimulateRun(model, outcome.fitted, spec, request.simulation, request.subject.ship);
     } catch (const std::exception& e) {
       outcome.before.error = outcome.after.error = e.what();
     }

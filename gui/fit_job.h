@@ -1,5 +1,7 @@
-// A fit of the selected coefficient set to measured trials, run by Identify() on a background
-// thread so the window stays live: progress (iteration, cost) through the
+// A fit of the selected coefficient set to measured trials, run by the library's fit workflow
+// (RunFitWorkflow of the session's FitSubject: the working set with its unsaved values, as the model
+// is built; without the physical ranges as bounds) on a background thread so the window stays live:
+// progress (iteration, cost) through the
 // IdentificationOptions::progress callback into atomics, Cancel() through
 // IdentificationOptions::cancel, and a FitOutcome with the fitted values, the summary and a
 // before/after comparison when the thread ends. Nothing is written to the database here: the
@@ -29,6 +31,7 @@
 
 #include "app_state.h"
 #include "shipfit/identification/identify.h"
+#include "shipfit/workflows/fit.h"
 
 namespace shipfit::gui {
 
@@ -46,7 +49,7 @@ struct FitSetup {
 };
 
 struct FitOutcome {
-  bool ok = false;         // Identify() ran to its end (converged or not)
+  bool ok = false;         // the fit ran to its end (converged or not)
   bool cancelled = false;  // Cancel() was called
   std::string error;       // why it did not run (InputError text), when !ok
   IdentificationSummary summary;
@@ -62,6 +65,7 @@ struct FitOutcome {
   std::string comparison_manoeuvre;
   SimulationRun before, after;
   std::vector<double> cost_history;  // one per solver iteration, every stage
+  Json report;                       // the fit's FIT.json (workflows/fit.h), when ok
 };
 
 class FitJob {
@@ -89,11 +93,9 @@ class FitJob {
 
  private:
   struct Request {
-    std::shared_ptr<const Model> model;
-    Ship ship;
+    FitSubject subject;
     std::vector<Trial> trials;
-    FitConfig config;
-    IdentificationOptions options;
+    FitWorkflowOptions options;
     SimulationConfig simulation;
     ManoeuvreSpec current_spec;
   };

@@ -345,6 +345,48 @@ TEST(FitJob, FitsInTheBackgroundWithProgressAndAcceptsIntoTheSet) {
   EXPECT_NEAR(state.set()->Find("Nd")->value(), fitted_nd, 1e-6 * std::abs(fitted_nd));
 }
 
+// The fit job is the library's fit workflow on the session's working values: an edited (unsaved)
+// value starts it, and its outcome is RunFitWorkflow's of that working set, to the last bit.
+TEST(FitJob, FitsTheEditedWorkingValuesThroughTheFitWorkflow) {
+  Session session;
+  AppState& state = session.state;
+  ASSERT_TRUE(state.OpenDatabase(Mariner(), false));
+  const double nd = state.set()->Find("Nd")->value();
+  ASSERT_TRUE(state.SetCoefficient("Nd", 0.9 * nd));
+  session.fit_setup.free = {"Nd", "Nr"};
+  session.ui.fit_trials = shipfit::testing::SourcePath("trials/mariner/turn35.csv");
+  ASSERT_TRUE(session.StartFit());
+  session.fit.Join();
+  session.BeginFrame();
+  ASSERT_TRUE(session.fit_outcome.has_value());
+  const FitOutcome& o = *session.fit_outcome;
+  ASSERT_TRUE(o.ok) << o.error;
+
+  ASSERT_NE(state.model_subject(), nullptr);
+  const FitSubject& subject = *state.model_subject();
+  EXPECT_EQ(subject.set.Find("Nd")->value(), 0.9 * nd) << "the working value, not the file's";
+  FitWorkflowOptions options;
+  options.setup.free = "Nd,Nr";
+  options.setup.default_bounds = false;
+  options.identification.verbose = false;
+  options.identification.threads = 1;
+  FitWorkflowResult direct;
+  const std::vector<Trial> trials = {PrepareTrial(session.ui.fit_trials, ReadTrajectoryCsv(session.ui.fit_trials))};
+  RunFitWorkflow(subject, trials, options, &direct);
+  EXPECT_EQ(o.start, direct.model->parameters());
+  EXPECT_EQ(o.fitted, direct.parameters);
+  EXPECT_EQ(o.summary.final_cost, direct.summary.final_cost);
+  ASSERT_EQ(o.values.size(), direct.fitted.size());
+  for (std::size_t j = 0; j < o.values.size(); ++j) {
+    EXPECT_EQ(o.values[j].name, direct.fitted[j].name);
+    EXPECT_EQ(o.values[j].value, direct.fitted[j].value);
+    EXPECT_EQ(o.values[j].start, direct.fitted[j].start);
+  }
+  EXPECT_EQ(o.values[0].name == "Nd" ? o.values[0].start : o.values[1].start, 0.9 * nd);
+  EXPECT_EQ(o.report["set"].AsString(), "chislett1965-nonlinear");
+  EXPECT_EQ(o.report["start"].AsString(), "set values");
+}
+
 TEST(FitJob, CancelStopsTheFitAndChangesNothing) {
   Session session;
   AppState& state = session.state;

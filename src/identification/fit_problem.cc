@@ -32,7 +32,7 @@ class SegmentResidual {
                   const double* sigma_continuity, bool has_first, bool speed_from_first, std::atomic<int>* rejected)
       : model_(model), base_(base), free_(free), samples_(samples), seg_(seg), has_first_(has_first),
         speed_from_first_(speed_from_first), rejected_(rejected) {
-    for (int s = 0; s < kFitStates; ++s) {
+    for (int s = 0; s < kMotionStates; ++s) {
       sigma_[s] = sigma_state[s];
       sigma_c_[s] = sigma_continuity[s];
       if (!samples->measured[s].empty()) present_.push_back(s);
@@ -41,7 +41,7 @@ class SegmentResidual {
 
   int NumResiduals() const {
     const int measured_samples = seg_.i1 - seg_.i0 + (seg_.measure_last ? 1 : 0);
-    return measured_samples * static_cast<int>(present_.size()) + (seg_.continuity ? kFitStates : 0);
+    return measured_samples * static_cast<int>(present_.size()) + (seg_.continuity ? kMotionStates : 0);
   }
 
   template <typename T>
@@ -61,9 +61,9 @@ class SegmentResidual {
     coefficients.p = p.data();
     coefficients.p_fixed = base_->data();
     coefficients.free_mask = free_->mask.data();
-    T x[kFitStates];
-    for (int s = 0; s < kFitStates; ++s) x[s] = node[s];
-    const T approach_speed = speed_from_first_ ? first[0] : T(samples_->reference_speed);
+    T x[kMotionStates];
+    for (int s = 0; s < kMotionStates; ++s) x[s] = node[s];
+    const T approach_speed = speed_from_first_ ? first[kU] : T(samples_->reference_speed);
     int r = 0;
     auto measure = [&](int i, const T* xs) {
       if (i < seg_.i1 || seg_.measure_last) {
@@ -85,7 +85,7 @@ class SegmentResidual {
       return false;
     }
     if (next != nullptr) {
-      for (int s = 0; s < kFitStates; ++s) residuals[r++] = (x[s] - next[s]) / sigma_c_[s];
+      for (int s = 0; s < kMotionStates; ++s) residuals[r++] = (x[s] - next[s]) / sigma_c_[s];
     }
     return true;
   }
@@ -99,8 +99,8 @@ class SegmentResidual {
   bool has_first_;
   bool speed_from_first_;
   std::atomic<int>* rejected_;
-  double sigma_[kFitStates];
-  double sigma_c_[kFitStates];
+  double sigma_[kMotionStates];
+  double sigma_c_[kMotionStates];
   std::vector<int> present_;
 };
 
@@ -133,7 +133,7 @@ class AnchorCost : public ceres::CostFunction {
   AnchorCost(std::vector<int> states, std::vector<double> values, std::vector<double> sigmas)
       : states_(std::move(states)), values_(std::move(values)), sigmas_(std::move(sigmas)) {
     set_num_residuals(static_cast<int>(states_.size()));
-    mutable_parameter_block_sizes()->push_back(kFitStates);
+    mutable_parameter_block_sizes()->push_back(kMotionStates);
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     const std::size_t m = states_.size();
@@ -141,8 +141,8 @@ class AnchorCost : public ceres::CostFunction {
       residuals[k] = (parameters[0][states_[k]] - values_[k]) / sigmas_[k];
     }
     if (jacobians != nullptr && jacobians[0] != nullptr) {
-      std::fill(jacobians[0], jacobians[0] + m * kFitStates, 0.0);
-      for (std::size_t k = 0; k < m; ++k) jacobians[0][k * kFitStates + states_[k]] = 1.0 / sigmas_[k];
+      std::fill(jacobians[0], jacobians[0] + m * kMotionStates, 0.0);
+      for (std::size_t k = 0; k < m; ++k) jacobians[0][k * kMotionStates + states_[k]] = 1.0 / sigmas_[k];
     }
     return true;
   }
@@ -163,7 +163,7 @@ TrialSamples BuildSamples(const Model& model, const Trial& trial, const Identifi
   const Trajectory& d = trial.data;
   s.t = d.t;
   s.delta = d[Channel::kDelta];
-  for (int k = 0; k < kFitStates; ++k) {
+  for (int k = 0; k < kMotionStates; ++k) {
     if (d.Has(kStateChannel[k])) s.measured[k] = d[kStateChannel[k]];
   }
   InputSchedule inputs = options.inputs;
@@ -188,16 +188,17 @@ TrialSamples BuildSamples(const Model& model, const Trial& trial, const Identifi
     return !s.measured[k].empty() && std::isfinite(s.measured[k][i]) && (s.weight_sqrt.empty() || s.weight_sqrt[i] > 0);
   };
   for (std::size_t i = 0; i < n; ++i) {
-    if (ok(0, i)) speed = std::max(speed, std::hypot(s.measured[0][i], ok(1, i) ? s.measured[1][i] : 0.0));
-    if (ok(2, i)) yaw = std::max(yaw, std::abs(s.measured[2][i]));
+    if (ok(kU, i)) speed = std::max(speed, std::hypot(s.measured[kU][i], ok(kV, i) ? s.measured[kV][i] : 0.0));
+    if (ok(kR, i)) yaw = std::max(yaw, std::abs(s.measured[kR][i]));
     if (i + 1 < n) {
       const double dt = s.t[i + 1] - s.t[i];
-      if (ok(3, i) && ok(3, i + 1) && ok(4, i) && ok(4, i + 1) && s.measured[0].empty()) {
-        const double dx = s.measured[3][i + 1] - s.measured[3][i], dy = s.measured[4][i + 1] - s.measured[4][i];
+      if (ok(kX0, i) && ok(kX0, i + 1) && ok(kY0, i) && ok(kY0, i + 1) && s.measured[kU].empty()) {
+        const double dx = s.measured[kX0][i + 1] - s.measured[kX0][i];
+        const double dy = s.measured[kY0][i + 1] - s.measured[kY0][i];
         speed = std::max(speed, std::hypot(dx, dy) / dt);
       }
-      if (ok(5, i) && ok(5, i + 1) && s.measured[2].empty()) {
-        yaw = std::max(yaw, std::abs(s.measured[5][i + 1] - s.measured[5][i]) / dt);
+      if (ok(kPsi, i) && ok(kPsi, i + 1) && s.measured[kR].empty()) {
+        yaw = std::max(yaw, std::abs(s.measured[kPsi][i + 1] - s.measured[kPsi][i]) / dt);
       }
     }
   }
@@ -227,26 +228,27 @@ FitState GuessState(const TrialSamples& s, int i, double design_speed) {
   const double dt = s.t[b] - s.t[a];
   const std::size_t ii = static_cast<std::size_t>(i);
   auto finite = [&](int k, std::size_t j) { return !s.measured[k].empty() && std::isfinite(s.measured[k][j]); };
-  const bool pos = finite(3, ii) && finite(3, a) && finite(3, b) && finite(4, ii) && finite(4, a) && finite(4, b);
-  const bool psi = finite(5, ii) && finite(5, a) && finite(5, b);
-  x[5] = psi ? s.measured[5][ii] : 0.0;
-  x[3] = pos ? s.measured[3][ii] : 0.0;
-  x[4] = pos ? s.measured[4][ii] : 0.0;
-  x[0] = design_speed;
-  x[1] = 0.0;
-  x[2] = 0.0;
+  const bool pos = finite(kX0, ii) && finite(kX0, a) && finite(kX0, b) && finite(kY0, ii) && finite(kY0, a) &&
+                   finite(kY0, b);
+  const bool psi = finite(kPsi, ii) && finite(kPsi, a) && finite(kPsi, b);
+  x[kPsi] = psi ? s.measured[kPsi][ii] : 0.0;
+  x[kX0] = pos ? s.measured[kX0][ii] : 0.0;
+  x[kY0] = pos ? s.measured[kY0][ii] : 0.0;
+  x[kU] = design_speed;
+  x[kV] = 0.0;
+  x[kR] = 0.0;
   if (pos && dt > 0) {
-    const double xd = (s.measured[3][b] - s.measured[3][a]) / dt;
-    const double yd = (s.measured[4][b] - s.measured[4][a]) / dt;
-    const double c = std::cos(x[5]), sn = std::sin(x[5]);
-    x[0] = c * xd + sn * yd;
-    x[1] = -sn * xd + c * yd;
+    const double xd = (s.measured[kX0][b] - s.measured[kX0][a]) / dt;
+    const double yd = (s.measured[kY0][b] - s.measured[kY0][a]) / dt;
+    const double c = std::cos(x[kPsi]), sn = std::sin(x[kPsi]);
+    x[kU] = c * xd + sn * yd;
+    x[kV] = -sn * xd + c * yd;
   }
-  if (psi && dt > 0) x[2] = (s.measured[5][b] - s.measured[5][a]) / dt;
-  for (int k = 0; k < 3; ++k) {
+  if (psi && dt > 0) x[kR] = (s.measured[kPsi][b] - s.measured[kPsi][a]) / dt;
+  for (int k : {kU, kV, kR}) {
     if (finite(k, ii)) x[static_cast<std::size_t>(k)] = s.measured[k][ii];
   }
-  if (!(x[0] > 0.05 * design_speed)) x[0] = design_speed;
+  if (!(x[kU] > 0.05 * design_speed)) x[kU] = design_speed;
   return x;
 }
 
@@ -256,20 +258,20 @@ FitState GuessState(const TrialSamples& s, int i, double design_speed) {
 FitState MeasuredState(const Trajectory& d, const TrialSamples& s, double window, double design_speed) {
   FitState x = GuessState(s, 0, design_speed);
   const double t0 = d.t.front();
-  double value[kFitStates], slope[kFitStates];
-  bool have[kFitStates];
-  for (int k = 0; k < kFitStates; ++k) have[k] = MeasuredLine(d, kStateChannel[k], t0, window, &value[k], &slope[k]);
-  for (int k : {3, 4, 5}) {
+  double value[kMotionStates], slope[kMotionStates];
+  bool have[kMotionStates];
+  for (int k = 0; k < kMotionStates; ++k) have[k] = MeasuredLine(d, kStateChannel[k], t0, window, &value[k], &slope[k]);
+  for (int k : {kX0, kY0, kPsi}) {
     if (have[k]) x[static_cast<std::size_t>(k)] = value[k];
   }
-  const double c = std::cos(x[5]), sn = std::sin(x[5]);
-  const bool track = have[3] && have[4];
-  if (have[0]) x[0] = value[0];
-  else if (track) x[0] = c * slope[3] + sn * slope[4];
-  if (have[1]) x[1] = value[1];
-  else if (track) x[1] = -sn * slope[3] + c * slope[4];
-  if (have[2]) x[2] = value[2];
-  else if (have[5]) x[2] = slope[5];
+  const double c = std::cos(x[kPsi]), sn = std::sin(x[kPsi]);
+  const bool track = have[kX0] && have[kY0];
+  if (have[kU]) x[kU] = value[kU];
+  else if (track) x[kU] = c * slope[kX0] + sn * slope[kY0];
+  if (have[kV]) x[kV] = value[kV];
+  else if (track) x[kV] = -sn * slope[kX0] + c * slope[kY0];
+  if (have[kR]) x[kR] = value[kR];
+  else if (have[kPsi]) x[kR] = slope[kPsi];
   return x;
 }
 
@@ -280,10 +282,10 @@ bool Resimulate(const Model& model, const std::vector<double>& p, const TrialSam
   states->assign(1, x);
   Coefficients<double> coefficients;
   coefficients.p = p.data();
-  const double approach = speed_from_first ? x0[0] : s.reference_speed;
+  const double approach = speed_from_first ? x0[kU] : s.reference_speed;
   auto keep = [&](int, const double* xs) {
     FitState row;
-    for (int k = 0; k < kFitStates; ++k) row[static_cast<std::size_t>(k)] = xs[k];
+    for (int k = 0; k < kMotionStates; ++k) row[static_cast<std::size_t>(k)] = xs[k];
     states->push_back(row);
     return true;
   };
@@ -348,18 +350,18 @@ void AddInitialState(const FitData& data, std::size_t k, std::vector<FitState>* 
     const InitialStateSigmas& is = options.initial_sigma;
     const std::vector<double> sig = {is.u, is.v, DegToRad(is.r_degps), is.x, is.y, DegToRad(is.psi_deg)};
     const std::vector<double> val(data.initial_states[k].begin(), data.initial_states[k].end());
-    problem->AddResidualBlock(new AnchorCost({0, 1, 2, 3, 4, 5}, val, sig), nullptr, (*nd)[0].data());
+    problem->AddResidualBlock(new AnchorCost({kU, kV, kR, kX0, kY0, kPsi}, val, sig), nullptr, (*nd)[0].data());
   } else {
     // Unobservable entries of the first node are held: positions when no position is measured,
     // heading when neither heading nor positions are.
     std::vector<int> held;
-    if (s.measured[3].empty()) held = {3, 4};
-    if (s.measured[5].empty() && s.measured[3].empty()) held.push_back(5);
-    if (!held.empty()) problem->SetManifold((*nd)[0].data(), new ceres::SubsetManifold(kFitStates, held));
+    if (s.measured[kX0].empty()) held = {kX0, kY0};
+    if (s.measured[kPsi].empty() && s.measured[kX0].empty()) held.push_back(kPsi);
+    if (!held.empty()) problem->SetManifold((*nd)[0].data(), new ceres::SubsetManifold(kMotionStates, held));
     // Anchor of the first node to the first sample.
     std::vector<int> st;
     std::vector<double> val, sig;
-    for (int q = 0; q < kFitStates; ++q) {
+    for (int q = 0; q < kMotionStates; ++q) {
       if (!s.measured[q].empty() && std::isfinite(s.measured[q][0])) {
         st.push_back(q);
         val.push_back(s.measured[q][0]);
@@ -394,14 +396,14 @@ void AddSegments(FitData* data, std::size_t k, double* theta, const std::vector<
       cost->AddParameterBlock(nfree);
       blocks.push_back(theta);
     }
-    cost->AddParameterBlock(kFitStates);
+    cost->AddParameterBlock(kMotionStates);
     blocks.push_back((*nd)[seg].data());
     if (seg > 0 && speed_from_first) {
-      cost->AddParameterBlock(kFitStates);
+      cost->AddParameterBlock(kMotionStates);
       blocks.push_back((*nd)[0].data());
     }
     if (!last_segment) {
-      cost->AddParameterBlock(kFitStates);
+      cost->AddParameterBlock(kMotionStates);
       blocks.push_back((*nd)[seg + 1].data());
     }
     cost->SetNumResiduals(functor->NumResiduals());
@@ -413,13 +415,13 @@ void AddSegments(FitData* data, std::size_t k, double* theta, const std::vector<
     FitData::BlockRows rows;
     rows.trial = static_cast<int>(k);
     int present = 0;
-    for (int st = 0; st < kFitStates; ++st) present += s.measured[st].empty() ? 0 : 1;
+    for (int st = 0; st < kMotionStates; ++st) present += s.measured[st].empty() ? 0 : 1;
     const int last = spec.measure_last ? spec.i1 : spec.i1 - 1;
     for (int i = spec.i0; i <= last; ++i) {
       for (int c = 0; c < present; ++c) rows.times.push_back(s.t[static_cast<std::size_t>(i)]);
     }
     if (spec.continuity) {
-      for (int c = 0; c < kFitStates; ++c) rows.times.push_back(s.t[static_cast<std::size_t>(spec.i1)]);
+      for (int c = 0; c < kMotionStates; ++c) rows.times.push_back(s.t[static_cast<std::size_t>(spec.i1)]);
     }
     data->block_rows[id] = std::move(rows);
   }
@@ -438,7 +440,7 @@ std::unique_ptr<ceres::Problem> BuildFitProblem(FitData* data, bool multiple, st
     std::vector<int>& ns = (*node_samples)[k];
     auto& nd = (*nodes)[k];
     if (ns.empty()) PlaceNodes(*data, k, multiple, &ns, &nd);
-    for (auto& node : nd) problem->AddParameterBlock(node.data(), kFitStates);
+    for (auto& node : nd) problem->AddParameterBlock(node.data(), kMotionStates);
     AddInitialState(*data, k, &nd, problem.get());
     AddSegments(data, k, theta_ptr, ns, &nd, problem.get());
   }

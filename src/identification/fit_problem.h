@@ -21,11 +21,16 @@
 
 namespace shipfit::internal {
 
-// State s of the fit vector <-> trajectory channel.
-constexpr Channel kStateChannel[kFitStates] = {Channel::kU, Channel::kV, Channel::kR,
-                                               Channel::kX, Channel::kY, Channel::kPsi};
+// Motion state s (models/model.h, kU ... kPsi) <-> its trajectory channel.
+constexpr Channel kStateChannel[kMotionStates] = {Channel::kU, Channel::kV, Channel::kR,
+                                                  Channel::kX, Channel::kY, Channel::kPsi};
+static_assert(kStateChannel[kU] == Channel::kU && kStateChannel[kV] == Channel::kV &&
+                  kStateChannel[kR] == Channel::kR && kStateChannel[kX0] == Channel::kX &&
+                  kStateChannel[kY0] == Channel::kY && kStateChannel[kPsi] == Channel::kPsi,
+              "the fit's channels follow the models' state layout");
 
-using FitState = std::array<double, kFitStates>;
+// A motion state (the model state without the rudder) as a Ceres parameter block: a node state.
+using FitState = std::array<double, kMotionStates>;
 // Per trial, the node states of its shooting segments (the first is the initial state), and the
 // sample index of each node.
 using NodeStates = std::vector<std::vector<FitState>>;
@@ -49,8 +54,8 @@ struct FitData {
   FreeMap free;
   std::vector<TrialSamples> samples;
   std::vector<FitState> initial_states;  // start of each trial's first node
-  double sigma_state[kFitStates] = {};   // measurement sigma of each state, SI
-  double sigma_continuity[kFitStates] = {};
+  double sigma_state[kMotionStates] = {};   // measurement sigma of each state, SI
+  double sigma_continuity[kMotionStates] = {};
   bool speed_from_first = false;         // ReferenceSpeedSource::kFirstSample
   std::atomic<int> rejected{0};          // evaluations rejected because the simulation diverged
   // The measurement rows of the residual blocks of the current stage's problem: the trial and the time of

@@ -379,7 +379,7 @@ void ResidualRms(const Model& model, const std::vector<double>& p, const TrialSa
   out->fill(-1.0);
   std::vector<FitState> states;
   if (!Resimulate(model, p, samples, x0, &states, speed_from_first, divergence)) return;
-  for (int s = 0; s < kFitStates; ++s) {
+  for (int s = 0; s < kMotionStates; ++s) {
     const auto& m = samples.measured[s];
     if (m.empty()) continue;
     double sum = 0.0;
@@ -395,7 +395,7 @@ void ResidualRms(const Model& model, const std::vector<double>& p, const TrialSa
   }
   if (traj != nullptr) {
     traj->t = samples.t;
-    for (int s = 0; s < kFitStates; ++s) {
+    for (int s = 0; s < kMotionStates; ++s) {
       auto& ch = (*traj)[kStateChannel[s]];
       ch.clear();
       for (const auto& st : states) ch.push_back(st[static_cast<std::size_t>(s)]);

@@ -24,7 +24,6 @@ using internal::NodeStates;
 using internal::FitSolution;
 using internal::FitState;
 using internal::FreeMap;
-using internal::kFitStates;
 using internal::kStateChannel;
 using internal::TrialSamples;
 
@@ -134,19 +133,19 @@ void PrepareTrials(const std::vector<Trial>& trials, FitData* data, Identificati
   data->speed_from_first = options.reference == ReferenceSpeedSource::kFirstSample;
   for (const Trial& trial : trials) {
     data->samples.push_back(internal::BuildSamples(model, trial, options, &summary->notes));
-    for (int s = 0; s < kFitStates; ++s) {
+    for (int s = 0; s < kMotionStates; ++s) {
       for (double m : data->samples.back().measured[s]) measurements += std::isfinite(m) ? 1 : 0;
     }
   }
   std::sort(summary->notes.begin(), summary->notes.end());
   summary->notes.erase(std::unique(summary->notes.begin(), summary->notes.end()), summary->notes.end());
   summary->reference_speed = DescribeReferenceSpeed(model, options, data->samples[0].reference_speed);
-  const int unknowns = data->free.size() + kFitStates * static_cast<int>(trials.size());
+  const int unknowns = data->free.size() + kMotionStates * static_cast<int>(trials.size());
   if (measurements < unknowns) {
     throw InputError("the trials hold " + std::to_string(measurements) + " measurements, fewer than the " +
                      std::to_string(unknowns) + " unknowns (free coefficients and initial states)");
   }
-  for (int s = 0; s < kFitStates; ++s) {
+  for (int s = 0; s < kMotionStates; ++s) {
     data->sigma_state[s] = options.sigmas.Si(kStateChannel[s]);
     data->sigma_continuity[s] = options.ContinuityFactor() * data->sigma_state[s];
   }
@@ -171,7 +170,7 @@ void StartStates(const std::vector<Trial>& trials, FitData* data) {
 void CheckStart(const std::vector<Trial>& trials, const FitData& data, bool use_multiple) {
   const Model& model = *data.model;
   for (std::size_t k = 0; k < trials.size(); ++k) {
-    const double u_start = data.initial_states[k][0];
+    const double u_start = data.initial_states[k][kU];
     const double u_ref = data.speed_from_first ? u_start : data.samples[k].reference_speed;
     if (!(u_start > model.limits().min_surge_fraction * u_ref)) {
       throw InputError(trials[k].file + ": the record starts at u = " + FormatDouble(u_start) +

@@ -15,17 +15,17 @@
 
 namespace shipfit::internal {
 
-// State order inside identification: u, v, r, x, y, psi.
-constexpr int kFitStates = 6;
+// Identification integrates the motion states of the models' layout (models/model.h: u, v, r, x0,
+// y0, psi under kU ... kPsi, kMotionStates of them); the rudder is the recorded input, not a state.
 
 // Trial samples in SI, with the rudder angle and the other inputs used as known inputs.
 struct TrialSamples {
   std::vector<double> t;
   std::vector<double> delta;
   std::vector<InputSample> inputs;  // at each sample (revolutions, wind, current)
-  // measured[s][i] for state s (u, v, r, x, y, psi); empty when the channel is absent; NaN where a
+  // measured[s][i] for motion state s (kU ... kPsi); empty when the channel is absent; NaN where a
   // sample is missing (its residual is 0).
-  std::vector<double> measured[kFitStates];
+  std::vector<double> measured[kMotionStates];
   std::vector<double> weight_sqrt;  // sqrt of each sample's weight (empty: all 1)
   std::vector<int> substeps;        // RK4 steps in [t_i, t_i+1]
   double reference_speed = 0.0;     // the Abkowitz reference speed of this trial [m/s]
@@ -54,11 +54,11 @@ inline InputSample Lerp(const InputSample& a, const InputSample& b, double w) {
   return s;
 }
 
-// The right-hand side over the sample interval `interval`: rudder and inputs interpolated
-// linearly between its two samples.
+// The right-hand side over the sample interval `interval`: the model's MotionDerivative with the
+// rudder and inputs interpolated linearly between its two samples.
 template <typename T>
 struct FitSystem {
-  using Vector = Eigen::Matrix<T, kFitStates, 1>;
+  using Vector = MotionState<T>;
   const Model* model;
   Coefficients<T> coefficients;
   const TrialSamples* samples;
@@ -66,24 +66,12 @@ struct FitSystem {
   int interval = 0;
 
   void operator()(double t, const Vector& x, Vector* f) const {
-    using std::cos;
-    using std::sin;
     const std::size_t i = static_cast<std::size_t>(interval);
     const double t0 = samples->t[i], t1 = samples->t[i + 1];
     const double w = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
     const double delta = samples->delta[i] + (samples->delta[i + 1] - samples->delta[i]) * w;
     const InputSample in = Lerp(samples->inputs[i], samples->inputs[i + 1], w);
-    T accel[3];
-    model->Accelerations(coefficients, x[0], x[1], x[2], x[5], T(delta), in, approach_speed, accel,
-                         static_cast<ModelOutputs<T>*>(nullptr));
-    const T c = cos(x[5]);
-    const T s = sin(x[5]);
-    (*f)[0] = accel[0];
-    (*f)[1] = accel[1];
-    (*f)[2] = accel[2];
-    (*f)[3] = x[0] * c - x[1] * s;
-    (*f)[4] = x[0] * s + x[1] * c;
-    (*f)[5] = x[2];
+    model->MotionDerivative(coefficients, x, T(delta), in, approach_speed, f, static_cast<ModelOutputs<T>*>(nullptr));
   }
 };
 
@@ -98,10 +86,10 @@ bool IntegrateTrial(const Model& model, const Coefficients<T>& c, const TrialSam
   System system{&model, c, &s, approach_speed, i0};
   IntegratorOptions options;
   options.type = IntegratorType::kRk4;
-  Eigen::Matrix<double, kFitStates, 1> scale = Eigen::Matrix<double, kFitStates, 1>::Ones();
-  Integrator<kFitStates, System, T> integ(options, system, scale);
+  const MotionState<double> scale = MotionState<double>::Ones();
+  Integrator<kMotionStates, System, T> integ(options, system, scale);
   typename System::Vector state;
-  for (int k = 0; k < kFitStates; ++k) state[k] = x[k];
+  for (int k = 0; k < kMotionStates; ++k) state[k] = x[k];
   integ.Reset(s.t[static_cast<std::size_t>(i0)], state);
   const double u_ref = Value(approach_speed);
   for (int i = i0; i < i1; ++i) {
@@ -112,14 +100,14 @@ bool IntegrateTrial(const Model& model, const Coefficients<T>& c, const TrialSam
     for (int step = 0; step < n; ++step) integ.Step(t1);
     const auto& xs = integ.x();
     bool finite = true;
-    for (int k = 0; k < kFitStates; ++k) finite = finite && AllFinite(xs[k]);
-    const std::string bad = finite ? Diverges(model, s, Value(xs[0]), Value(xs[1]), Value(xs[2]), u_ref)
+    for (int k = 0; k < kMotionStates; ++k) finite = finite && AllFinite(xs[k]);
+    const std::string bad = finite ? Diverges(model, s, Value(xs[kU]), Value(xs[kV]), Value(xs[kR]), u_ref)
                                    : std::string("non-finite state");
     if (!bad.empty()) {
       if (why != nullptr) *why = bad + " at t = " + std::to_string(t1) + " s";
       return false;
     }
-    for (int k = 0; k < kFitStates; ++k) x[k] = xs[k];
+    for (int k = 0; k < kMotionStates; ++k) x[k] = xs[k];
     if (!visit(i + 1, x)) return false;
   }
   return true;

@@ -261,14 +261,17 @@ void ApplyFitSetup(const FitSetupOptions& setup, IdentificationOptions* options)
   ParseShooting(setup.shooting, "--shooting", options);
 }
 
-void RunFitWorkflow(const Database& database, const std::string& ship_id, const std::string& set_name,
-                    const std::vector<Trial>& trials, const FitWorkflowOptions& options, FitWorkflowResult* result) {
+namespace {
+
+// The fit of RunFitWorkflow(subject), with the FIT.json "start" of the database values named by the caller.
+void RunFit(const FitSubject& subject, const std::vector<Trial>& trials, const FitWorkflowOptions& options,
+            const std::string& own_values, FitWorkflowResult* result) {
   *result = FitWorkflowResult();
-  result->database = database;
-  Ship& ship = result->database.FindShip(ship_id);
-  CoefficientSet& set = ship.FindSet(set_name);
-  const std::shared_ptr<const Model> model_ptr = BuildModel(ship, set, ModelOptions());
-  const Model& model = *model_ptr;
+  result->set = subject.set;
+  const Ship& ship = subject.ship;
+  CoefficientSet& set = result->set;
+  result->model = BuildModel(ship, set, subject.model);
+  const Model& model = *result->model;
 
   IdentificationOptions identification = options.identification;
   ApplyFitSetup(options.setup, &identification);
@@ -276,7 +279,7 @@ void RunFitWorkflow(const Database& database, const std::string& ship_id, const 
   if (!identification.IsValid(&why)) throw InputError(why);
   FitSetupOptions setup = options.setup;
   if (IsAutoFree(setup.free)) {
-    // The identifiable subset of the candidates at the database's values; the rest stay at them.
+    // The identifiable subset of the candidates at the set's values; the rest stay at them.
     SubsetSelectionOptions selection;
     selection.collinearity_threshold = setup.collinearity;
     const std::vector<std::string> candidates = AutoCandidates(set, setup.free, setup.fixed);
@@ -296,7 +299,7 @@ void RunFitWorkflow(const Database& database, const std::string& ship_id, const 
   }
 
   result->parameters = model.parameters();
-  result->start_note = "database values";
+  result->start_note = own_values;
   if (options.setup.start == "regression") {
     RegressionSummary reg;
     EquationErrorStart(model, trials, result->config.free, &result->parameters, &reg, 5, identification.inputs);
@@ -318,6 +321,22 @@ void RunFitWorkflow(const Database& database, const std::string& ship_id, const 
     write_back.source = FitSource(options.tool, files);
   }
   WriteBack(result->fitted, write_back, &set);
+}
+
+}  // namespace
+
+void RunFitWorkflow(const FitSubject& subject, const std::vector<Trial>& trials, const FitWorkflowOptions& options,
+                    FitWorkflowResult* result) {
+  RunFit(subject, trials, options, "set values", result);
+}
+
+void RunFitWorkflow(const Database& database, const std::string& ship_id, const std::string& set_name,
+                    const std::vector<Trial>& trials, const FitWorkflowOptions& options, FitWorkflowResult* result) {
+  const Ship& ship = database.FindShip(ship_id);
+  const FitSubject subject{ship, ship.FindSet(set_name), ModelOptions()};
+  RunFit(subject, trials, options, "database values", result);
+  result->database = database;
+  result->database.FindShip(ship_id).FindSet(set_name) = result->set;
 }
 
 }  // namespace shipfit

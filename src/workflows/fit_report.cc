@@ -70,9 +70,9 @@ Json TrialJson(const Model& model, const Trial& trial, const TrialReport& tr) {
   Json t = Json::Object();
   t.Set("file", tr.file);
   Json init = Json::Object();
-  init.Set("u_mps", tr.initial_state[0]).Set("v_mps", tr.initial_state[1]);
-  init.Set("r_degps", RadToDeg(tr.initial_state[2])).Set("x_m", tr.initial_state[3]);
-  init.Set("y_m", tr.initial_state[4]).Set("psi_deg", RadToDeg(tr.initial_state[5]));
+  init.Set("u_mps", tr.initial_state[kU]).Set("v_mps", tr.initial_state[kV]);
+  init.Set("r_degps", RadToDeg(tr.initial_state[kR])).Set("x_m", tr.initial_state[kX0]);
+  init.Set("y_m", tr.initial_state[kY0]).Set("psi_deg", RadToDeg(tr.initial_state[kPsi]));
   t.Set("initial_state", init);
   Json before = Json::Object(), after = Json::Object();
   for (const auto& info : ChannelTable()) {
@@ -94,9 +94,9 @@ Json TrialJson(const Model& model, const Trial& trial, const TrialReport& tr) {
       std::string ignored;
       t.Set("manoeuvre", spec_text);
       t.Set("characteristics_measured",
-            ToJson(ComputeCharacteristics(trial.data, spec, model.length(), tr.initial_state[0], &ignored)));
+            ToJson(ComputeCharacteristics(trial.data, spec, model.length(), tr.initial_state[kU], &ignored)));
       t.Set("characteristics_resimulated",
-            ToJson(ComputeCharacteristics(tr.resimulated, spec, model.length(), tr.initial_state[0], &ignored)));
+            ToJson(ComputeCharacteristics(tr.resimulated, spec, model.length(), tr.initial_state[kU], &ignored)));
     } catch (const InputError& e) {
       t.Set("characteristics_note", e.what());
     }

@@ -227,7 +227,7 @@ TEST(Identify, FitsFromPositionsAndHeadingOnly) {
     EXPECT_LT(std::abs(e.value - t), 0.03 * std::abs(t)) << e.name;
   }
   // The estimated initial surge speed absorbs the unmeasured start.
-  EXPECT_NEAR(summary.trials[0].initial_state[0], 7.7175, 0.05);
+  EXPECT_NEAR(summary.trials[0].initial_state[kU], 7.7175, 0.05);
 }
 
 TEST(Identify, HeldOutManoeuvreIsPredicted) {

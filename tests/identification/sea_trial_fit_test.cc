@@ -117,7 +117,7 @@ TEST(SeaTrialFit, MeasuredAndPriorInitialStatesRecoverTheTruth) {
       EXPECT_NEAR(p[i], truth[i], tolerance * std::abs(truth[i])) << name << " mode " << static_cast<int>(mode);
     }
     // The initial surge speed is the measured one (below U0 in the zigzag), not U0.
-    EXPECT_NEAR(summary.trials[0].initial_state[0], run[Channel::kU][100], 0.02);
+    EXPECT_NEAR(summary.trials[0].initial_state[kU], run[Channel::kU][100], 0.02);
     EXPECT_FALSE(summary.trials[0].diverged);
   }
 }

@@ -230,5 +230,91 @@ TEST(RunFitWorkflow, RecoversASyntheticMarinerTruth) {
   EXPECT_TRUE(trial["characteristics_resimulated"].Has("advance_m"));
 }
 
+
+// A synthetic turn of the Mariner whose Nr and Yd are 15 % larger than the database's.
+std::vector<Trial> SyntheticTurn(const Database& db) {
+  Database truth = db;
+  CoefficientSet& tset = truth.ships[0].sets[0];
+  tset.Find("Nr")->quantity = Quantity::FromValue(1.15 * tset.Find("Nr")->value());
+  tset.Find("Yd")->quantity = Quantity::FromValue(1.15 * tset.Find("Yd")->value());
+  const auto truth_model = BuildModel(truth.ships[0], tset, ModelOptions());
+  ManoeuvreRunOptions run_options;
+  run_options.simulation.integrator.tolerance = 1e-10;
+  run_options.simulation.duration = 300.0;
+  ManoeuvreRunResult run;
+  RunManoeuvre(truth.ships[0], tset, *truth_model, ManoeuvreSpec::Parse("turn:35"), run_options, &run);
+  return {PrepareTrial("synthetic.csv", run.run)};
+}
+
+FitWorkflowOptions NrYdSingle() {
+  FitWorkflowOptions options;
+  options.setup.free = "Nr,Yd";
+  options.setup.shooting = "single";
+  options.identification.verbose = false;
+  options.command = "test";
+  options.write_back.date = "2026-12-16";
+  return options;
+}
+
+// The subject entry on the database's own ship and set is the database entry, to the last bit;
+// only FIT.json's "start" names where the values came from.
+TEST(RunFitWorkflow, ASubjectWithTheDatabaseValuesFitsAsTheDatabase) {
+  const Database db = Mariner();
+  const std::vector<Trial> trials = SyntheticTurn(db);
+  FitWorkflowResult by_id, by_value;
+  RunFitWorkflow(db, "mariner", "", trials, NrYdSingle(), &by_id);
+  const FitSubject subject{db.ships[0], db.ships[0].sets[0], ModelOptions()};
+  RunFitWorkflow(subject, trials, NrYdSingle(), &by_value);
+  ASSERT_TRUE(by_value.summary.converged) << by_value.summary.message;
+  EXPECT_EQ(by_value.parameters, by_id.parameters);
+  EXPECT_EQ(by_value.summary.final_cost, by_id.summary.final_cost);
+  EXPECT_EQ(by_value.summary.iterations, by_id.summary.iterations);
+  ASSERT_EQ(by_value.summary.coefficients.size(), by_id.summary.coefficients.size());
+  for (std::size_t j = 0; j < by_id.summary.coefficients.size(); ++j) {
+    EXPECT_EQ(by_value.summary.coefficients[j].std_error, by_id.summary.coefficients[j].std_error);
+    EXPECT_EQ(by_value.summary.coefficients[j].std_error_classic, by_id.summary.coefficients[j].std_error_classic);
+  }
+  EXPECT_EQ(by_value.summary.trials[0].initial_state, by_id.summary.trials[0].initial_state);
+  EXPECT_EQ(by_id.start_note, "database values");
+  EXPECT_EQ(by_value.start_note, "set values");
+  Json a = by_id.report, b = by_value.report;
+  for (Json* r : {&a, &b}) r->Set("time_s", 0.0).Set("start", std::string());
+  EXPECT_EQ(a.Dump(), b.Dump());
+  // The written-back set is the one in the database result; the subject entry has no database.
+  EXPECT_TRUE(by_value.database.ships.empty());
+  for (const char* name : {"Nr", "Yd"}) {
+    const Coefficient* in_db = by_id.database.ships[0].sets[0].Find(name);
+    EXPECT_EQ(by_id.set.Find(name)->value(), in_db->value());
+    EXPECT_EQ(by_value.set.Find(name)->value(), in_db->value());
+    EXPECT_EQ(by_value.set.Find(name)->provenance, Provenance::kFitted);
+  }
+  ASSERT_NE(by_value.model, nullptr);
+  EXPECT_EQ(by_value.model->parameters(), by_id.model->parameters()) << "the model of the start values";
+}
+
+// Edited (unsaved) values of a working set that is not among the ship's sets, e.g. the GUI's: the fit
+// starts from them, not from the database's, and writes back into the working set.
+TEST(RunFitWorkflow, FitsTheEditedValuesOfAWorkingSet) {
+  const Database db = Mariner();
+  const std::vector<Trial> trials = SyntheticTurn(db);
+  const double nr = 1.15 * db.ships[0].sets[0].Find("Nr")->value();
+  FitSubject subject{db.ships[0], db.ships[0].sets[0], ModelOptions()};
+  subject.set.name = "working";
+  const double edited = 1.3 * subject.set.Find("Nr")->value();
+  subject.set.Find("Nr")->quantity = Quantity::FromValue(edited);
+  FitWorkflowResult result;
+  RunFitWorkflow(subject, trials, NrYdSingle(), &result);
+  ASSERT_TRUE(result.summary.converged) << result.summary.message;
+  ASSERT_EQ(result.fitted.size(), 2u);
+  EXPECT_EQ(result.fitted[0].name, "Nr");
+  EXPECT_EQ(result.fitted[0].start, edited);
+  EXPECT_NEAR(result.fitted[0].value, nr, 1e-4 * std::abs(nr));
+  EXPECT_EQ(result.report["set"].AsString(), "working");
+  EXPECT_EQ(result.set.name, "working");
+  EXPECT_NEAR(result.set.Find("Nr")->value(), nr, 1e-4 * std::abs(nr));
+  EXPECT_EQ(result.set.Find("Nr")->source, "shipfit fit to synthetic.csv");
+  EXPECT_EQ(subject.set.Find("Nr")->value(), edited) << "the subject is not changed";
+}
+
 }  // namespace
 }  // namespace shipfit

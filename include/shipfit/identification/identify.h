@@ -228,7 +228,8 @@ struct CoefficientEstimate {
 
 struct TrialReport {
   std::string file;
-  std::array<double, 6> initial_state{};  // u, v, r [m/s, m/s, rad/s], x, y [m], psi [rad]
+  // The motion state (models/model.h, kU ... kPsi): u, v, r [m/s, m/s, rad/s], x0, y0 [m], psi [rad].
+  std::array<double, kMotionStates> initial_state{};
   std::array<double, kNumChannels> rms_before{};  // SI per channel, -1 when absent
   std::array<double, kNumChannels> rms_after{};
   Trajectory resimulated;  // open-loop re-simulation with the fitted coefficients (RK4, trial times)

@@ -38,9 +38,30 @@
 
 namespace shipfit {
 
+// The one state layout of simulation, prediction and identification.
 template <typename T>
 using ModelState = Eigen::Matrix<T, 7, 1>;
 enum StateIndex { kU = 0, kV = 1, kR = 2, kX0 = 3, kY0 = 4, kPsi = 5, kDelta = 6 };
+// The motion states: the model state without the rudder, its first kMotionStates entries (u, v, r,
+// x0, y0, psi) in the same order and under the same indices. Identification integrates these with
+// the recorded rudder as an input (docs/identification.md, "State layout").
+constexpr int kMotionStates = kDelta;
+template <typename T>
+using MotionState = Eigen::Matrix<T, kMotionStates, 1>;
+
+// The kinematics of the layout: the position and heading rates dx0/dt, dy0/dt, dpsi/dt from u, v,
+// r, psi (body velocities over ground rotated to north/east by the heading), for any state that
+// indexes like ModelState (a ModelState, a MotionState, a T[kMotionStates]).
+template <typename T, typename State, typename Rates>
+void Kinematics(const State& x, Rates* x_dot) {
+  using std::cos;
+  using std::sin;
+  const T c = cos(x[kPsi]);
+  const T s = sin(x[kPsi]);
+  (*x_dot)[kX0] = x[kU] * c - x[kV] * s;
+  (*x_dot)[kY0] = x[kU] * s + x[kV] * c;
+  (*x_dot)[kPsi] = x[kR];
+}
 
 // The Jet type of identification's cost functions (DynamicAutoDiffCostFunction, stride 16).
 using FitJet = ceres::Jet<double, 16>;
@@ -166,22 +187,27 @@ class Model {
     return rate;
   }
 
+  // The motion's right-hand side: the first kMotionStates rates of the layout (the family's
+  // accelerations and Kinematics) at the actual rudder angle delta, for a ModelState or a
+  // MotionState x; the one right-hand side of simulation and identification.
+  template <typename T, typename State, typename Rates>
+  void MotionDerivative(const Coefficients<T>& c, const State& x, const T& delta, const InputSample& in,
+                        const T& approach_speed, Rates* x_dot, ModelOutputs<T>* outputs = nullptr) const {
+    T accel[3];
+    Accelerations(c, x[kU], x[kV], x[kR], x[kPsi], delta, in, approach_speed, accel, outputs);
+    (*x_dot)[kU] = accel[0];
+    (*x_dot)[kV] = accel[1];
+    (*x_dot)[kR] = accel[2];
+    Kinematics<T>(x, x_dot);
+  }
+
   // Full simulation right-hand side with the rudder actuator driven by the command delta_c [rad].
   template <typename T>
   void Derivative(const T* p, const ModelState<T>& x, double delta_command, const InputSample& in,
                   double approach_speed, ModelState<T>* x_dot, ModelOutputs<T>* outputs = nullptr) const {
-    using std::cos;
-    using std::sin;
-    T accel[3];
-    Accelerations<T>(p, x[kU], x[kV], x[kR], x[kPsi], x[kDelta], in, T(approach_speed), accel, outputs);
-    const T c = cos(x[kPsi]);
-    const T s = sin(x[kPsi]);
-    (*x_dot)[kU] = accel[0];
-    (*x_dot)[kV] = accel[1];
-    (*x_dot)[kR] = accel[2];
-    (*x_dot)[kX0] = x[kU] * c - x[kV] * s;
-    (*x_dot)[kY0] = x[kU] * s + x[kV] * c;
-    (*x_dot)[kPsi] = x[kR];
+    Coefficients<T> c;
+    c.p = p;
+    MotionDerivative(c, x, x[kDelta], in, T(approach_speed), x_dot, outputs);
     (*x_dot)[kDelta] = RudderRate(x[kDelta], delta_command);
   }
 

@@ -10,6 +10,11 @@
 //   result.report;                               // the FIT.json document
 //   result.database;                             // the tuned database (written back in memory)
 //
+// The same fit of given values, not a database's (the GUI's edited, unsaved working set):
+//   FitSubject subject{ship, working_set, ModelOptions()};
+//   RunFitWorkflow(subject, trials, options, &result);
+//   result.set;                                  // the working set with the fitted values written back
+//
 // Text settings (free, bounds, priors, loss, shooting, sigma) are parsed here and their errors are
 // InputErrors that name the option as the command line spells it ("--bound: 'Nr=1' is not
 // NAME=LO:HI"), so every front end reports the same message.
@@ -17,6 +22,7 @@
 #define SHIPFIT_WORKFLOWS_FIT_H_
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -83,13 +89,25 @@ struct FitWorkflowOptions {
   std::function<void(const std::string& line)> log;
 };
 
+// What a fit adjusts, by value: a ship and the coefficient set whose values start the fit, with the
+// options of its model. The set is one of the ship's sets or a working copy of one with edited values
+// (it need not be in ship.sets: the GUI fits its unsaved values, or their linear-terms variant).
+struct FitSubject {
+  Ship ship;
+  CoefficientSet set;
+  ModelOptions model;  // BuildModel(ship, set, model)
+};
+
 struct FitWorkflowResult {
+  std::shared_ptr<const Model> model;      // the model that was fitted, built from the subject
+  CoefficientSet set;                      // the subject's set with the fitted values written back
   IdentificationSummary summary;
   std::vector<double> parameters;          // fitted, internal convention, the model's order
   std::vector<FittedCoefficient> fitted;   // stored convention
   FitConfig config;                        // free set, bounds and priors as Identify() took them
   std::string start_note;                  // "database values" | "equation-error regression (...)"
   Database database;                       // the input database with the fitted values written back
+                                           // (empty when the fit ran on a FitSubject)
   Json report;                             // FIT.json
   bool automatic = false;                  // --free auto: `selection` says how the free set was chosen
   SubsetSelection selection;
@@ -100,10 +118,16 @@ struct FitWorkflowResult {
 std::vector<std::string> AutoCandidates(const CoefficientSet& set, const std::string& free, const std::string& fixed);
 bool IsAutoFree(const std::string& free);
 
-// Runs the whole fit: setup, optional regression start, Identify(), FIT.json and the write-back into
-// a copy of `database` (also when the fit did not converge: the caller decides whether to keep it).
-// The model is built from the ship and set with ModelOptions(). `set_name` "" = the ship's first.
-// Nothing is written to disk. @throws InputError as Identify() and the setup.
+// Runs the whole fit of a subject: setup, optional regression start (setup.start "database": the
+// set's own values), Identify(), FIT.json ("start": "set values") and the write-back into result->set
+// (also when the fit did not converge: the caller decides whether to keep it). Nothing is written to
+// disk. @throws InputError as Identify() and the setup.
+void RunFitWorkflow(const FitSubject& subject, const std::vector<Trial>& trials, const FitWorkflowOptions& options,
+                    FitWorkflowResult* result);
+
+// The fit of a database's set: RunFitWorkflow of the subject {ship, set, ModelOptions()} (FIT.json
+// "start": "database values"), its result->set written back into result->database, a copy of
+// `database`. `ship_id` "" = the first ship, `set_name` "" = the ship's first set.
 void RunFitWorkflow(const Database& database, const std::string& ship_id, const std::string& set_name,
                     const std::vector<Trial>& trials, const FitWorkflowOptions& options, FitWorkflowResult* result);
 
