@@ -385,6 +385,14 @@ TEST(FitJob, FitsTheEditedWorkingValuesThroughTheFitWorkflow) {
   EXPECT_EQ(o.values[0].name == "Nd" ? o.values[0].start : o.values[1].start, 0.9 * nd);
   EXPECT_EQ(o.report["set"].AsString(), "chislett1965-nonlinear");
   EXPECT_EQ(o.report["start"].AsString(), "set values");
+  // ... and what the job computed when it called Identify() itself: the free names alone, no bounds.
+  FitConfig config;
+  config.free = {"Nd", "Nr"};
+  std::vector<double> p = o.start;
+  IdentificationSummary summary;
+  Identify(*state.model(), trials, config, options.identification, &p, &summary);
+  EXPECT_EQ(p, o.fitted);
+  EXPECT_EQ(summary.final_cost, o.summary.final_cost);
 }
 
 TEST(FitJob, CancelStopsTheFitAndChangesNothing) {
