@@ -32,6 +32,7 @@
 #include "shipfit/core/error.h"
 #include "shipfit/core/file.h"
 #include "shipfit/core/json.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/text.h"
 #include "shipfit/identification/identify.h"
 #include "shipfit/integrators/tableau.h"
@@ -55,6 +56,14 @@ namespace py = pybind11;
 
 namespace shipfit::python {
 namespace {
+
+// The library's range check of `options` (its IsValid(), shipfit/core/options.h), its message
+// prefixed with the keyword of the field it names: "tolerance: tolerance must be in [1e-14, 0.1], got 1".
+template <typename Options>
+void CheckKeywords(const Options& options, const std::vector<OptionName>& keywords) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(WithOptionName(why, keywords));
+}
 
 // ---- Json <-> Python -------------------------------------------------------------------------
 py::object ToPython(const Json& j) {
@@ -258,16 +267,18 @@ py::tuple SimulateShip(const Database& db, const std::string& ship_id, const std
                        const py::object& current, const std::string& integrator, double tolerance, double step,
                        double sample, double duration, bool drift_correction, bool neutral_rudder,
                        const std::string& command, const py::object& rudder, const std::string& noise, unsigned seed) {
-  // The command line's range checks of these options (tools/commands/simulate.cc registers them).
-  if (duration > 0 && duration / sample > 1e7) {
-    throw InputError("--duration " + FormatDouble(duration) + " with --sample " + FormatDouble(sample) +
-                     " gives more than 1e7 samples: give a larger --sample or a shorter --duration");
+  // The numbers first, checked by the library (SimulationConfig::IsValid), named by their keywords.
+  SimulationConfig config;
+  if (!EnumFromString(kIntegratorTypeTable, integrator, &config.integrator.type)) {
+    throw InputError("integrator '" + integrator + "': expected rk4, cashkarp or dopri");
   }
-  if (!(speed >= 0 && speed <= 100)) throw InputError("speed: " + FormatDouble(speed) + " is out of range: give a value in (0, 100] m/s");
-  if (!(duration >= 0 && duration <= 1e5)) throw InputError("duration: " + FormatDouble(duration) + " is out of range: give a value in [0, 100000] s");
-  if (!(tolerance >= 1e-14 && tolerance <= 0.1)) throw InputError("tolerance: " + FormatDouble(tolerance) + " is out of range: give a value in [1e-14, 0.1]");
-  if (!(step >= 1e-4 && step <= 10)) throw InputError("step: " + FormatDouble(step) + " is out of range: give a value in [0.0001, 10] s");
-  if (!(sample >= 1e-3 && sample <= 60)) throw InputError("sample: " + FormatDouble(sample) + " is out of range: give a value in [0.001, 60] s");
+  config.integrator.tolerance = tolerance;
+  config.integrator.step = step;
+  config.approach_speed = speed;
+  config.duration = duration;
+  config.sample = sample;
+  CheckKeywords(config, {{"tolerance", "tolerance"}, {"step", "step"}, {"approach_speed", "speed"},
+                         {"duration", "duration"}, {"sample", "sample"}});
   const Loaded loaded = Load(db, ship_id, set_name, drift_correction);
   // No manoeuvre text with a rudder callable: the callable is the whole programme and `duration`
   // ends the run. A turn carries it (no heading event without to-completion), named after the
@@ -281,18 +292,10 @@ py::tuple SimulateShip(const Database& db, const std::string& ship_id, const std
   }
 
   ManoeuvreRunOptions options;
-  SimulationConfig& config = options.simulation;
-  if (!EnumFromString(kIntegratorTypeTable, integrator, &config.integrator.type)) {
-    throw InputError("integrator '" + integrator + "': expected rk4, cashkarp or dopri");
-  }
-  config.integrator.tolerance = tolerance;
-  config.integrator.step = step;
-  config.approach_speed = speed;
-  config.duration = duration;
-  config.sample = sample;
   config.neutral_rudder = neutral_rudder;
   config.inputs = Inputs(rpm, wind, current);
   config.rudder_command = RudderSource(rudder);
+  options.simulation = std::move(config);
   options.source = loaded.file;
   options.command = command;
   options.noise = noise;
@@ -358,31 +361,22 @@ py::dict Fit(const Database& db, const std::string& ship_id, const std::string& 
   FitWorkflowOptions options;
   options.setup = setup_in;
   options.setup.where = " of ship '" + ship.id + "' (" + db.path + ")";
-  {
-    // The setup's errors first, as `shipfit fit` reports them.
-    IdentificationOptions scratch;
-    MakeFitConfig(*BuildModel(ship, set, ModelOptions()), set, options.setup);
-    ApplyFitSetup(options.setup, &scratch);
-  }
   IdentificationOptions& identification = options.identification;
   identification.max_iterations = max_iterations;
-  identification.threads = ThreadCount(threads);
+  identification.threads = threads == 0 ? ThreadCount(0) : threads;
+  identification.initial_window = initial_window;
+  identification.max_step = step;
+  SetReferenceSpeed(reference_speed, &identification);
+  CheckKeywords(identification, {{"max_iterations", "max_iterations"}, {"threads", "threads"},
+                                 {"initial_window", "initial_window"}, {"max_step", "step"},
+                                 {"reference_speed", "reference_speed"}});
+  MakeFitConfig(*BuildModel(ship, set, ModelOptions()), set, options.setup);  // the free set's errors
   identification.verbose = verbose;
   identification.inputs = Inputs(rpm, wind, current);
   if (!EnumFromString(kInitialStateModeTable, initial_state, &identification.initial_state)) {
-    throw InputError("--initial-state: '" + initial_state + "' is not estimated, measured or prior");
-  }
-  identification.initial_window = initial_window;
-  if (!(step > 0) || !std::isfinite(step) || step > 60) throw InputError("--step must be in (0, 60] s");
-  identification.max_step = step;
-  if (reference_speed < 0 || !std::isfinite(reference_speed)) throw InputError("--reference-speed must be positive");
-  if (reference_speed > 0) {
-    identification.reference = ReferenceSpeedSource::kGiven;
-    identification.reference_speed = reference_speed;
+    throw InputError("initial_state: '" + initial_state + "' is not estimated, measured or prior");
   }
   ApplyFitSetup(options.setup, &identification);
-  std::string why;
-  if (!identification.IsValid(&why)) throw InputError(why);
   options.command = command;
   options.write_back.value_digits = digits;
   PythonCallback callback{progress};
@@ -425,7 +419,7 @@ py::object PredictShip(const Database& db, const std::string& ship_id, const std
   PredictionOptions options;
   options.inputs = Inputs(rpm, wind, current);
   if (!EnumFromString(kClosedLoopTable, closed_loop, &options.closed_loop)) {
-    throw InputError("--closed-loop: '" + closed_loop + "' is not auto or off");
+    throw InputError("closed_loop: '" + closed_loop + "' is not auto or off");
   }
   if (!EnumFromString(kIntegratorTypeTable, integrator, &options.integrator.type)) {
     throw InputError("integrator '" + integrator + "': expected rk4, cashkarp or dopri");
@@ -433,8 +427,8 @@ py::object PredictShip(const Database& db, const std::string& ship_id, const std
   options.initial_window = initial_window;
   options.integrator.tolerance = tolerance;
   options.reference_speed = reference_speed;
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError(why);
+  CheckKeywords(options, {{"initial_window", "initial_window"}, {"tolerance", "tolerance"},
+                          {"reference_speed", "reference_speed"}});
   std::vector<PredictionTrial> trials;
   for (const auto& [file, data] : trial_data) trials.push_back({file, data});
   PredictionWorkflowOptions workflow;
@@ -458,7 +452,7 @@ py::object ValidateShip(const Database& db, const std::string& ship_id, const st
                         const py::object& rpm, const py::object& wind, const py::object& current,
                         bool drift_correction) {
   if (!(data_uncertainty_percent >= 0) || !std::isfinite(data_uncertainty_percent)) {
-    throw InputError("--data-uncertainty-percent must be a non-negative number");
+    throw InputError("data_uncertainty_percent must be a non-negative number");
   }
   const Loaded loaded = Load(db, ship_id, set_name, drift_correction);
   const ManoeuvreSpec spec = ManoeuvreSpec::Parse(manoeuvre);
@@ -489,7 +483,7 @@ py::object ValidateShip(const Database& db, const std::string& ship_id, const st
 void CheckCoefficientNames(const Loaded& loaded, const std::vector<std::string>& names) {
   for (const std::string& name : names) {
     if (loaded.set->Find(name) == nullptr) {
-      throw InputError("--coefficients: '" + name + "' is not in set '" + loaded.set->name + "' of ship '" +
+      throw InputError("coefficients: '" + name + "' is not in set '" + loaded.set->name + "' of ship '" +
                        loaded.ship->id + "' (" + loaded.file + ")");
     }
   }
@@ -511,8 +505,7 @@ py::object Sensitivity(const Database& db, const std::string& ship_id, const std
   options.simulation.integrator.tolerance = tolerance;
   options.simulation.inputs = Inputs(rpm, wind, current);
   options.threads = threads;
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError(why);
+  CheckKeywords(options, {{"relative_step", "relative_step"}, {"tolerance", "tolerance"}, {"threads", "threads"}});
   SensitivitySummary summary;
   Json document;
   {
@@ -539,11 +532,11 @@ py::object Uncertainty(const Database& db, const std::string& ship_id, const std
   if (have_sigma) {
     relative_sigma = sigma.cast<double>();
     if (!(relative_sigma > 0 && relative_sigma <= 1)) {
-      throw InputError("--sigma: '" + FormatDouble(relative_sigma) + "' is not a relative sigma in (0, 1]");
+      throw InputError("sigma: '" + FormatDouble(relative_sigma) + "' is not a relative sigma in (0, 1]");
     }
   }
   if (have_fit && !coefficients.empty()) {
-    throw InputError("--coefficients applies to --sigma only: with --from-fit the fitted coefficients vary");
+    throw InputError("coefficients applies to sigma only: with from_fit the fitted coefficients vary");
   }
   UncertaintyOptions options;
   options.samples = samples;
@@ -552,8 +545,7 @@ py::object Uncertainty(const Database& db, const std::string& ship_id, const std
   options.metrics = metrics;
   options.simulation.integrator.tolerance = tolerance;
   options.simulation.inputs = Inputs(rpm, wind, current);
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError(why);
+  CheckKeywords(options, {{"samples", "samples"}, {"tolerance", "tolerance"}, {"threads", "threads"}});
   const Loaded loaded = Load(db, ship_id, set_name, drift_correction);
   const ManoeuvreSpec manoeuvre = ManoeuvreSpec::Parse(manoeuvre_text);
   CheckRudderOrders(manoeuvre, *loaded.model, "(" + loaded.file + ", ship '" + loaded.ship->id + "')");

@@ -477,3 +477,31 @@ def test_validate_a_turn_as_a_zigzag_raises_the_cli_message():
     trial = str(SOURCE_DIR / "trials" / "mariner" / "turn35.csv")
     with pytest.raises(shipfit.InputError, match="the rudder never reverses"):
         shipfit.validate(MARINER, trial, "zigzag:10/10")
+
+
+# ---- ranges: the library's IsValid() message, named by the keyword -------------------------------
+def test_ranges_carry_the_library_message_named_by_the_keyword():
+    cases = [
+        (lambda: shipfit.simulate(MARINER, tolerance=1.0), "tolerance: tolerance must be in [1e-14, 0.1]"),
+        (lambda: shipfit.simulate(MARINER, integrator="rk4", step=1e-9), "step: step must be in [0.0001, 10] s"),
+        (lambda: shipfit.simulate(MARINER, speed=1000.0), "speed: approach_speed must be in [0, 100] m/s"),
+        (lambda: shipfit.simulate(MARINER, sample=100.0), "sample: sample must be in [0.001, 60] s"),
+        (lambda: shipfit.simulate(MARINER, duration=1e5, sample=0.001), "duration: duration 100000 s with sample"),
+        (lambda: shipfit.sensitivity(MARINER, relative_step=0.5), "relative_step: relative_step must be in (0, 0.05]"),
+        (lambda: shipfit.sensitivity(MARINER, threads=1000), "threads: threads must be in [0, 256]"),
+        (lambda: shipfit.uncertainty(MARINER, sigma=0.05, samples=1), "samples: samples must be at least 2 and at most 1000000"),
+        (lambda: shipfit.uncertainty(MARINER, sigma=0.05, samples=4, tolerance=1e-20),
+         "tolerance: tolerance must be in [1e-14, 0.1]"),
+        (lambda: shipfit.fit(MARINER, trials=[str(SOURCE_DIR / "trials/mariner/zigzag20.csv")], free="Yd", step=100.0),
+         "step: max_step must be in (0, 60] s"),
+        (lambda: shipfit.fit(MARINER, trials=[str(SOURCE_DIR / "trials/mariner/zigzag20.csv")], free="Yd",
+                             max_iterations=0), "max_iterations: max_iterations must be in [1, 10000]"),
+        (lambda: shipfit.fit(MARINER, trials=[str(SOURCE_DIR / "trials/mariner/zigzag20.csv")], free="Yd",
+                             reference_speed=-1.0), "reference_speed: reference_speed must be in [0, 100] m/s"),
+        (lambda: shipfit.predict(MARINER, trials=[str(SOURCE_DIR / "trials/mariner/zigzag20.csv")], tolerance=0.5),
+         "tolerance: tolerance must be in [1e-14, 0.1]"),
+    ]
+    for call, message in cases:
+        with pytest.raises(shipfit.InputError) as e:
+            call()
+        assert message in str(e.value), (message, str(e.value))

@@ -9,6 +9,7 @@
 #include "shipfit/characteristics/stopping.h"
 #include "shipfit/characteristics/turning.h"
 #include "shipfit/characteristics/zigzag.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
@@ -216,15 +217,10 @@ ManoeuvreCharacteristics ComputeCharacteristics(const Trajectory& run, const Man
 
 bool IsValidForCharacteristics(const SimulationConfig& simulation, std::string* why) {
   if (!simulation.store) {
-    *why = "the simulation must store its samples (the characteristics are computed from them)";
+    *why = "store: the simulation must store its samples (the characteristics are computed from them)";
     return false;
   }
-  std::string sim_why;
-  if (!simulation.IsValid(&sim_why)) {
-    *why = "simulation settings: " + sim_why;
-    return false;
-  }
-  return true;
+  return simulation.IsValid(why);
 }
 
 }  // namespace shipfit

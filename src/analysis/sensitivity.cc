@@ -7,6 +7,7 @@
 
 #include "parallel_for.h"
 #include "shipfit/analysis/manoeuvre_characteristics.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/enum_table.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
@@ -188,21 +189,16 @@ SimulationConfig SensitivitySimulationConfig() {
 
 bool SensitivityOptions::IsValid(std::string* why) const {
   if (!(relative_step > 0 && relative_step <= 0.05)) {
-    *why = "the relative step must lie in (0, 0.05], got " + FormatDouble(relative_step);
+    *why = "relative_step must be in (0, 0.05] (the relative step of the central differences), got " +
+           FormatDouble(relative_step);
     return false;
   }
-  if (!(zero_coefficient_step > 0 && std::isfinite(zero_coefficient_step))) {
-    *why = "the step for zero coefficients must be positive, got " + FormatDouble(zero_coefficient_step);
-    return false;
-  }
+  if (!CheckRange("zero_coefficient_step", zero_coefficient_step, 0.0, 1.0, why, "", /*open_low=*/true)) return false;
   if (!(tornado_fraction > 0 && tornado_fraction < 1)) {
-    *why = "the tornado fraction must lie in (0, 1), got " + FormatDouble(tornado_fraction);
+    *why = "tornado_fraction must be in (0, 1), got " + FormatDouble(tornado_fraction);
     return false;
   }
-  if (threads < 0) {
-    *why = "the number of threads must not be negative";
-    return false;
-  }
+  if (!CheckRange("threads", threads, 0, 256, why, "(0 = all cores)")) return false;
   return IsValidForCharacteristics(simulation, why);
 }
 

@@ -13,6 +13,7 @@
 #include "parallel_for.h"
 #include "shipfit/analysis/manoeuvre_characteristics.h"
 #include "shipfit/analysis/sensitivity.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
@@ -372,14 +373,11 @@ SimulationConfig UncertaintySimulationConfig() {
 }
 
 bool UncertaintyOptions::IsValid(std::string* why) const {
-  if (samples < 2) {
-    *why = "the number of samples must be at least 2, got " + std::to_string(samples);
+  if (samples < 2 || samples > 1000000) {
+    *why = "samples must be at least 2 and at most 1000000, got " + std::to_string(samples);
     return false;
   }
-  if (threads < 0) {
-    *why = "the number of threads must not be negative";
-    return false;
-  }
+  if (!CheckRange("threads", threads, 0, 256, why, "(0 = all cores)")) return false;
   return IsValidForCharacteristics(simulation, why);
 }
 

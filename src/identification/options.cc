@@ -9,6 +9,7 @@
 
 #include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/text.h"
 
 namespace shipfit {
@@ -72,54 +73,42 @@ double IdentificationOptions::ContinuityFactor() const {
   return shooting == ShootingType::kMultiple ? kContinuityMultiple : kContinuityBeforePolish;
 }
 
+// Each field's range, named as the field (the one check of `shipfit fit`'s and Python's options).
 bool IdentificationOptions::IsValid(std::string* why) const {
-  if (!(initial_window > 0) || !std::isfinite(initial_window) || initial_window > 600) {
-    *why = "the initial-state window must be in (0, 600] s";
-    return false;
-  }
-  if (!(envelope_speed >= 0) || !(envelope_yaw >= 0)) {
-    *why = "the envelope factors must not be negative";
-    return false;
-  }
-  if (!(cluster_length >= 0) || !std::isfinite(cluster_length)) {
-    *why = "the cluster length of the robust covariance must be a non-negative number of seconds";
+  if (!CheckRange("initial_window", initial_window, 0.0, 600.0, why, "s", /*open_low=*/true)) return false;
+  if (!CheckRange("envelope_speed", envelope_speed, 0.0, 1e3, why, "(0 = off)")) return false;
+  if (!CheckRange("envelope_yaw", envelope_yaw, 0.0, 1e3, why, "(0 = off)")) return false;
+  if (!CheckRange("cluster_length", cluster_length, 0.0, 1e5, why, "s (0 = the classic covariance only)")) {
     return false;
   }
   for (double s : {sigmas.x, sigmas.y, sigmas.psi_deg, sigmas.u, sigmas.v, sigmas.r_degps}) {
     if (!(s > 0) || !std::isfinite(s)) {
-      *why = "every channel sigma must be positive";
+      *why = "sigmas: every channel sigma must be positive";
       return false;
     }
   }
-  if (shooting != ShootingType::kSingle && !(segment_length > 0)) {
-    *why = "the multiple-shooting segment length must be positive";
+  if (shooting != ShootingType::kSingle &&
+      !CheckRange("segment_length", segment_length, 1e-3, 1e5, why, "s (multiple shooting)")) {
     return false;
   }
-  if (!(max_step > 0)) {
-    *why = "the RK4 step must be positive";
+  if (!CheckRange("max_step", max_step, 0.0, 60.0, why, "s", /*open_low=*/true)) return false;
+  if (reference == ReferenceSpeedSource::kGiven &&
+      !CheckRange("reference_speed", reference_speed, 0.0, 100.0, why, "m/s", /*open_low=*/true)) {
     return false;
   }
+  if (!CheckRange("reference_speed", reference_speed, 0.0, 100.0, why, "m/s (0 = the set's)")) return false;
   if (loss != LossType::kNone && !(loss_scale > 0)) {
-    *why = "the robust loss scale must be positive";
+    *why = "loss_scale must be positive";
     return false;
   }
-  if (max_iterations < 1 || threads < 1) {
-    *why = "max_iterations and threads must be at least 1";
-    return false;
-  }
-  if (threads > 256 || max_iterations > 100000) {
-    *why = "threads must be at most 256 and max_iterations at most 100000";
-    return false;
-  }
-  if (!(continuity_factor >= 0) || !std::isfinite(continuity_factor)) {
-    *why = "the continuity factor must be a non-negative number (0 = the shooting's default)";
-    return false;
-  }
-  if (shooting != ShootingType::kSingle && segment_length < 1e-3) {
-    *why = "the multiple-shooting segment length must be at least 0.001 s";
-    return false;
-  }
-  return true;
+  if (!CheckRange("max_iterations", max_iterations, 1, 10000, why)) return false;
+  if (!CheckRange("threads", threads, 1, 256, why)) return false;
+  return CheckRange("continuity_factor", continuity_factor, 0.0, 1e3, why, "(0 = the shooting's default)");
+}
+
+void SetReferenceSpeed(double speed, IdentificationOptions* options) {
+  options->reference_speed = speed;
+  if (speed > 0) options->reference = ReferenceSpeedSource::kGiven;
 }
 
 void ParseShooting(const std::string& text, const std::string& what, IdentificationOptions* options) {

@@ -7,37 +7,37 @@
 
 #include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/text.h"
 
 namespace shipfit {
 
 bool SimulationConfig::IsValid(std::string* why) const {
   if (!integrator.IsValid(why)) return false;
-  if (approach_speed < 0 || !std::isfinite(approach_speed)) {
-    *why = "the approach speed must be positive";
+  if (!CheckRange("approach_speed", approach_speed, 0.0, 100.0, why, "m/s (0 = the model's reference speed)")) {
     return false;
   }
-  if (duration < 0 || !std::isfinite(duration)) {
-    *why = "the duration must be positive";
+  if (!CheckRange("duration", duration, 0.0, 1e5, why, "s (0 = until the manoeuvre is complete)")) return false;
+  if (!CheckRange("sample", sample, 1e-3, 60.0, why, "s")) return false;
+  if (duration / sample > 1e7) {
+    *why = "duration " + FormatDouble(duration) + " s with sample " + FormatDouble(sample) +
+           " s gives more than 1e7 samples: give a larger sample or a shorter duration";
     return false;
   }
-  if (!(sample > 0) || !std::isfinite(sample)) {
-    *why = "the sample interval must be positive";
-    return false;
-  }
+  if (!CheckRange("max_duration", max_duration, 1.0, 1e6, why, "s")) return false;
   if (!std::isfinite(start_time)) {
-    *why = "the start time must be a finite number";
+    *why = "start_time must be a finite number of seconds";
     return false;
   }
   if (initial_state) {
     for (int i = 0; i < 7; ++i) {
       if (!std::isfinite((*initial_state)[i])) {
-        *why = "the initial state must be finite";
+        *why = "initial_state must be finite";
         return false;
       }
     }
     if (neutral_rudder) {
-      *why = "an initial state and the neutral rudder exclude each other";
+      *why = "initial_state and neutral_rudder exclude each other";
       return false;
     }
   }

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "shipfit/analysis/manoeuvre_characteristics.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
@@ -293,24 +294,15 @@ Json ToJson(const std::vector<CharacteristicError>& errors) {
 }
 
 bool PredictionOptions::IsValid(std::string* why) const {
-  if (!(initial_window >= 0) || !std::isfinite(initial_window)) {
-    *why = "the initial window must be a non-negative number of seconds";
-    return false;
-  }
+  if (!CheckRange("initial_window", initial_window, 0.0, 600.0, why, "s")) return false;
   if (!integrator.IsValid(why)) return false;
-  if (reference_speed < 0 || !std::isfinite(reference_speed)) {
-    *why = "the reference speed must be positive (or 0 for the model's)";
-    return false;
-  }
+  if (!CheckRange("reference_speed", reference_speed, 0.0, 100.0, why, "m/s (0 = the model's)")) return false;
   if (!(speed_factor > 1) || !(yaw_rate_factor > 1) || !(spin_margin_deg > 0)) {
-    *why = "the envelope factors must exceed 1 and the spin margin 0 deg";
+    *why = "speed_factor and yaw_rate_factor must exceed 1 and spin_margin_deg 0";
     return false;
   }
   for (double h : horizons) {
-    if (!(h > 0) || !(h <= 1e5)) {
-      *why = "a prediction horizon must lie in (0, 1e5] s";
-      return false;
-    }
+    if (!CheckRange("horizons", h, 0.0, 1e5, why, "s", /*open_low=*/true)) return false;
   }
   return true;
 }

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "shipfit/coefficients/schema.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/error.h"
 #include "shipfit/core/text.h"
 #include "shipfit/core/threads.h"
@@ -131,12 +132,13 @@ bool CrossValidationOptions::IsValid(std::string* why) const {
   if (folds != "loto") {
     double k = 0;
     if (!ParseDecimal(folds, &k) || k != std::floor(k) || k < 2 || k > 1000) {
-      *why = "--folds '" + folds + "' is not loto or a whole number of folds K >= 2";
+      *why = "folds '" + folds + "' is not loto or a whole number of folds K in [2, 1000]";
       return false;
     }
   }
+  if (!CheckRange("threads", threads, 0, 256, why, "(0 = all cores)")) return false;
   if (prediction.horizons.empty()) {
-    *why = "cross-validation needs at least one prediction horizon (--horizon 10,30,60)";
+    *why = "horizons: cross-validation needs at least one prediction horizon (e.g. 10,30,60 s)";
     return false;
   }
   return prediction.IsValid(why);

@@ -347,7 +347,7 @@ StudyFit ReadFit(const Reader& r, const tinyxml2::XMLElement* e, const Study& s)
       if (s.set().Find(n)->value() == 0) r.Fail(e, "prior_sigma: '" + n + "' starts at zero, so REL |start| is no sigma");
     }
   }
-  f.max_iterations = static_cast<int>(r.GetInt(e, "max_iterations", 100, 1, 100000));
+  f.max_iterations = static_cast<int>(r.GetInt(e, "max_iterations", 100, 1, 10000));
   return f;
 }
 
@@ -398,7 +398,7 @@ StudyCrossval ReadCrossval(const Reader& r, const tinyxml2::XMLElement* e, const
   if (!initial.empty() && !EnumFromString(kInitialStateModeTable, initial, &a.initial_state)) {
     r.Fail(e, "initial_state=\"" + initial + "\": expected " + JoinNames(EnumNames(kInitialStateModeTable)));
   }
-  a.max_iterations = static_cast<int>(r.GetInt(e, "max_iterations", 100, 1, 100000));
+  a.max_iterations = static_cast<int>(r.GetInt(e, "max_iterations", 100, 1, 10000));
   // The settings that need no trial run are checked here, with the fit's own messages.
   try {
     IdentificationOptions identification;

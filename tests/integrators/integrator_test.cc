@@ -204,7 +204,7 @@ TEST(StepControl, BadPoliciesAreRejected) {
     IntegratorOptions o;
     bad(&o.step_control);
     EXPECT_FALSE(o.IsValid(&why));
-    EXPECT_NE(why.find("step control"), std::string::npos) << why;
+    EXPECT_EQ(why.rfind("step_control.", 0), 0u) << why;
     o.type = IntegratorType::kRk4;  // fixed steps do not use the policy
     EXPECT_TRUE(o.IsValid(&why)) << why;
   }

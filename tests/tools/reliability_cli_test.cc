@@ -188,14 +188,14 @@ TEST(ReliabilityCli, SimulateRanges) {
   const std::string dir = testing::TempDir("rel_cli_sim_ranges");
   const std::string db = Copy("coefficients/mariner.xml", dir, "db.xml");
   const std::string run = "simulate --ship " + db + " --manoeuvre turn:35 --out " + dir + "/run.csv ";
-  ExpectRefused(run + "--duration 1e12", dir, {"--duration", "1e12"}, {db});
+  ExpectRefused(run + "--duration 1e12", dir, {"--duration: duration must be in [0, 100000] s"}, {db});
   ExpectRefused(run + "--duration -1", dir, {"--duration"}, {db});
   ExpectRefused(run + "--sample 1e-9", dir, {"--sample"}, {db});
   ExpectRefused(run + "--sample 100", dir, {"--sample"}, {db});
   ExpectRefused(run + "--duration 1e5 --sample 0.001", dir, {"--duration", "1e7 samples"}, {db});
   ExpectRefused(run + "--integrator rk4 --step 1e-9", dir, {"--step"}, {db});
-  ExpectRefused(run + "--speed 0", dir, {"shipfit simulate: error: --speed: 0 is out of range"}, {db});
-  ExpectRefused(run + "--speed -3", dir, {"--speed"}, {db});
+  ExpectRefused(run + "--speed -3", dir, {"shipfit simulate: error: --speed: approach_speed must be in [0, 100] m/s"},
+                {db});
   ExpectRefused(run + "--speed 1000", dir, {"--speed"}, {db});
   ExpectRefused(run + "--tolerance 1", dir, {"--tolerance"}, {db});
   ExpectRefused(run + "--tolerance 1e-20", dir, {"--tolerance"}, {db});
@@ -203,6 +203,44 @@ TEST(ReliabilityCli, SimulateRanges) {
   const Result ok = Shipfit(run + "--duration 0 --speed 7 --sample 0.5", dir);
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_TRUE(fs::exists(dir + "/run.csv"));
+}
+
+// A range is the library's (the options struct's IsValid()): the message is the library's, naming the
+// field, prefixed with the flag (commands/option_binding.h); exit code 1, nothing written.
+TEST(ReliabilityCli, RangesCarryTheLibraryMessageWithTheFlag) {
+  const std::string dir = testing::TempDir("rel_cli_library_ranges");
+  const std::string db = Copy("coefficients/mariner.xml", dir, "db.xml");
+  const std::string trial = Copy("trials/mariner/zigzag20.csv", dir, "zz.csv");
+  const std::string run = "simulate --ship " + db + " --manoeuvre turn:35 --out " + dir + "/run.csv ";
+  ExpectRefused(run + "--tolerance 1", dir, {"shipfit simulate: error: --tolerance: tolerance must be in [1e-14, 0.1], got 1"},
+                {db});
+  ExpectRefused(run + "--integrator rk4 --step 20", dir, {"--step: step must be in [0.0001, 10] s"}, {db});
+  ExpectRefused(run + "--sample 100", dir, {"--sample: sample must be in [0.001, 60] s"}, {db});
+  ExpectRefused(run + "--duration 1e5 --sample 0.001", dir, {"--duration: duration 100000 s with sample 0.001 s"}, {db});
+  ExpectRefused("sensitivity --ship " + db + " --manoeuvre turn:35 --relative-step 0.5", dir,
+                {"--relative-step: relative_step must be in (0, 0.05]"}, {db});
+  ExpectRefused("sensitivity --ship " + db + " --manoeuvre turn:35 --threads 1000", dir,
+                {"--threads: threads must be in [0, 256]"}, {db});
+  ExpectRefused("uncertainty --ship " + db + " --manoeuvre turn:35 --sigma 0.05 --samples 1", dir,
+                {"--samples: samples must be at least 2 and at most 1000000"}, {db});
+  ExpectRefused("predict --ship " + db + " --trial " + trial + " --report " + dir + "/p.json --tolerance 0.5", dir,
+                {"--tolerance: tolerance must be in [1e-14, 0.1]"}, {db, trial});
+  ExpectRefused("predict --ship " + db + " --trial " + trial + " --report " + dir + "/p.json --initial-window -1", dir,
+                {"--initial-window: initial_window must be in [0, 600] s"}, {db, trial});
+  const std::string fit = "fit --ship " + db + " --trial " + trial + " --free Yd --quiet --out " + dir + "/t.xml ";
+  ExpectRefused(fit + "--step 100", dir, {"--step: max_step must be in (0, 60] s"}, {db, trial});
+  ExpectRefused(fit + "--threads 0", dir, {"--threads: threads must be in [1, 256]"}, {db, trial});
+  ExpectRefused(fit + "--reference-speed -1", dir, {"--reference-speed: reference_speed must be in [0, 100] m/s"},
+                {db, trial});
+  ExpectRefused(fit + "--clusters -1", dir, {"--clusters: cluster_length must be in [0, 100000] s"}, {db, trial});
+  ExpectRefused(fit + "--continuity 1e4", dir, {"--continuity: continuity_factor must be in [0, 1000]"}, {db, trial});
+  ExpectRefused(fit + "--initial-window 0", dir, {"--initial-window: initial_window must be in (0, 600] s"}, {db, trial});
+  const Result r = Shipfit(fit + "--max-iterations 0", dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("shipfit fit: error: --max-iterations: max_iterations must be in [1, 10000], got 0"),
+            std::string::npos) << r.err;
+  ExpectRefused("crossval --ship " + db + " --trial " + trial + " --free Yd --folds 1 --report " + dir + "/cv.json",
+                dir, {"--folds: folds '1' is not loto"}, {db, trial});
 }
 
 TEST(ReliabilityCli, FitRanges) {

@@ -13,14 +13,20 @@ namespace shipfit::tools {
 
 void RegisterCrossval(CLI::App* cmd, CrossvalArgs* args) {
   RegisterFitSetupOptions(cmd, args);
-  cmd->add_option("--folds", args->folds, "loto (leave one trial out, default) | K: trial i in fold i mod K");
+  // The fold settings of CrossValidationOptions: its IsValid() is their check.
+  using Cv = CrossValidationOptions;
+  Cv defaults;
+  defaults.prediction.horizons = {10.0, 30.0, 60.0};
+  OptionBinder<Cv> crossval(cmd, defaults);
+  crossval.Bind("--folds", &args->folds, "folds", "loto (leave one trial out, default) | K: trial i in fold i mod K",
+                [](const std::string& folds, Cv* o) { o->folds = folds; });
   cmd->add_option("--horizon", args->horizon,
                   "Held-out prediction windows in s (default 10,30,60): each held-out trial cut into non-overlapping "
                   "windows, each predicted from its measured first state");
-  cmd->add_option("--prediction-window", args->prediction_window,
-                  "Seconds of each window's first samples its measured state is estimated from (default 1; 0 = the "
-                  "first sample)")
-      ->check(NumberRange(0.0, 600.0, false, "s"));
+  crossval.Bind("--prediction-window", &args->prediction_window, "initial_window",
+                "Seconds of each window's first samples its measured state is estimated from, in [0, 600] (default "
+                "1; 0 = the first sample)",
+                [](double v, Cv* o) { o->prediction.initial_window = v; });
   cmd->add_option("--report", args->cv_report, "CV.json to write")->required();
   cmd->footer(
       "Example:\n  shipfit crossval --ship start.xml --free auto --trial a.csv --trial b.csv --trial c.csv "
@@ -45,8 +51,6 @@ int RunCrossval(const CrossvalArgs& args) {
   options.prediction.horizons = ParseHorizons(args.horizon, "--horizon");
   options.prediction.initial_window = args.prediction_window;
   options.prediction.inputs = options.fit.identification.inputs;
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError(why);
 
   std::vector<PredictionTrial> trials;
   for (const std::string& f : args.trials) trials.push_back({f, ReadTrajectoryCsv(f)});

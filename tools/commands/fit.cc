@@ -56,14 +56,17 @@ void RegisterFitSetupOptions(CLI::App* cmd, FitArgs* args) {
                   "Measurement sigmas, e.g. psi=0.1,x=1,y=1,u=0.02,v=0.02,r=0.01 (deg, m, m/s, deg/s)");
   cmd->add_option("--start", args->start, "database | regression (equation-error start from the trials)")
       ->check(CLI::IsMember({"database", "regression"}));
-  cmd->add_option("--max-iterations", args->max_iterations, "Solver iterations per stage, in [1, 10000]")
-      ->check(NumberRange(1, 10000))
+  // The numbers of IdentificationOptions: its IsValid() is their check (commands/option_binding.h).
+  OptionBinder<IdentificationOptions> identification(cmd);
+  using Id = IdentificationOptions;
+  identification.Bind("--max-iterations", &args->max_iterations, "max_iterations",
+                      "Solver iterations per stage, in [1, 10000]", [](int n, Id* o) { o->max_iterations = n; })
       ->capture_default_str();
   ThreadsOptions threads;
   threads.what = "Threads for the Jacobian evaluation";
-  threads.min = 1;  // 0 has always been refused here
+  threads.range = "[1, 256] (default: all cores)";
   threads.note = "1 gives the same last digits on every machine";
-  RegisterThreadsOption(cmd, args, threads);
+  RegisterThreadsOption(&identification, args, threads);
   cmd->add_flag("--quiet", args->quiet, "No per-iteration progress on stderr");
   RegisterInputOptions(cmd, &args->inputs);
   cmd->add_option("--initial-state", args->initial_state,
@@ -71,23 +74,29 @@ void RegisterFitSetupOptions(CLI::App* cmd, FitArgs* args) {
                   "samples averaged over --initial-window, held fixed: real trials) | prior (estimated with the "
                   "tight prior --initial-sigma around that average)")
       ->check(CLI::IsMember(EnumNames(kInitialStateModeTable)));
-  cmd->add_option("--initial-window", args->initial_window, "Averaging window of the measured initial state in s");
+  identification.Bind("--initial-window", &args->initial_window, "initial_window",
+                      "Averaging window of the measured initial state in s, in (0, 600]",
+                      [](double v, Id* o) { o->initial_window = v; });
   cmd->add_option("--initial-sigma", args->initial_sigma,
                   "Prior sigmas of --initial-state prior, e.g. u=0.01,v=0.01,r=0.05,psi=0.5,x=0.1,y=0.1 (m/s, deg/s, "
                   "deg, m)");
-  cmd->add_option("--step", args->step,
-                  "Largest integration step inside the fit in s (RK4 sub-steps between samples; for 1 Hz or uneven "
-                  "samples of a small model)");
-  cmd->add_option("--reference-speed", args->reference_speed,
-                  "Approach speed U0 of an Abkowitz expansion for every trial in m/s (default: the particular U0, "
-                  "scaled by n / n0 when the ship states n0)");
-  cmd->add_option("--clusters", args->clusters,
-                  "Standard errors: the cluster-robust covariance with time blocks of S seconds of each trial as "
-                  "clusters (default 10; 0 = only the classic covariance, which takes the residuals as independent)")
-      ->check(NumberRange(0.0, 1e5, false, "s"));
-  cmd->add_option("--continuity", args->continuity, "Multiple shooting: continuity-gap sigma / measurement sigma "
-                  "(default 0 = 0.02 with multiple:S, whose result is the answer; 1 under auto, before the polish)")
-      ->check(NumberRange(0.0, 1e3, false, ""));
+  identification.Bind("--step", &args->step, "max_step",
+                      "Largest integration step inside the fit in s, in (0, 60] (RK4 sub-steps between samples; for "
+                      "1 Hz or uneven samples of a small model)",
+                      [](double v, Id* o) { o->max_step = v; });
+  identification.Bind("--reference-speed", &args->reference_speed, "reference_speed",
+                      "Approach speed U0 of an Abkowitz expansion for every trial in m/s (default: the particular U0, "
+                      "scaled by n / n0 when the ship states n0)",
+                      [](double v, Id* o) { SetReferenceSpeed(v, o); });
+  identification.Bind("--clusters", &args->clusters, "cluster_length",
+                      "Standard errors: the cluster-robust covariance with time blocks of S seconds of each trial as "
+                      "clusters (default 10; 0 = only the classic covariance, which takes the residuals as "
+                      "independent)",
+                      [](double v, Id* o) { o->cluster_length = v; });
+  identification.Bind("--continuity", &args->continuity, "continuity_factor",
+                      "Multiple shooting: continuity-gap sigma / measurement sigma (default 0 = 0.02 with multiple:S, "
+                      "whose result is the answer; 1 under auto, before the polish)",
+                      [](double v, Id* o) { o->continuity_factor = v; });
 }
 
 void RegisterFit(CLI::App* cmd, FitArgs* args) {
@@ -111,8 +120,7 @@ std::string Format(const char* fmt, double v) {
 
 }  // namespace
 
-// The identification settings of the command line, checked in the order the command has always
-// checked them (after the fit setup, before the trials are read).
+// The identification settings of the command line (their ranges are IsValid()'s, checked once parsed).
 IdentificationOptions MakeIdentificationOptions(const FitArgs& args) {
   IdentificationOptions options;
   options.max_iterations = args.max_iterations;
@@ -123,15 +131,8 @@ IdentificationOptions MakeIdentificationOptions(const FitArgs& args) {
   options.initial_window = args.initial_window;
   std::string why;
   if (!options.initial_sigma.Parse(args.initial_sigma, &why)) throw InputError("--initial-sigma: " + why);
-  if (!(args.step > 0) || !std::isfinite(args.step) || args.step > 60) throw InputError("--step must be in (0, 60] s");
   options.max_step = args.step;
-  if (args.reference_speed < 0 || !std::isfinite(args.reference_speed)) {
-    throw InputError("--reference-speed must be positive");
-  }
-  if (args.reference_speed > 0) {
-    options.reference = ReferenceSpeedSource::kGiven;
-    options.reference_speed = args.reference_speed;
-  }
+  SetReferenceSpeed(args.reference_speed, &options);
   options.cluster_length = args.clusters;
   options.continuity_factor = args.continuity;
   return options;
@@ -209,20 +210,14 @@ int RunFit(const FitArgs& args) {
 
   FitWorkflowOptions options;
   options.setup = MakeSetup(args, ship.id, ref.file);
-  {
-    // The setup's errors come before those of the other options and of the trials, as always.
-    IdentificationOptions scratch;
-    if (IsAutoFree(options.setup.free)) {
-      AutoCandidates(set, options.setup.free, options.setup.fixed);
-    } else {
-      MakeFitConfig(*BuildModel(ship, set, ModelOptions()), set, options.setup);
-    }
-    ApplyFitSetup(options.setup, &scratch);
+  // The free set's errors before the trials are read.
+  if (IsAutoFree(options.setup.free)) {
+    AutoCandidates(set, options.setup.free, options.setup.fixed);
+  } else {
+    MakeFitConfig(*BuildModel(ship, set, ModelOptions()), set, options.setup);
   }
   options.identification = MakeIdentificationOptions(args);
   ApplyFitSetup(options.setup, &options.identification);
-  std::string why;
-  if (!options.identification.IsValid(&why)) throw InputError(why);
   options.command = CommandLine();
   if (!args.quiet) options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
 

@@ -2,18 +2,11 @@
 
 #include "shipfit/core/threads.h"
 
-#include <algorithm>
-#include <thread>
-
 #include "commands/common.h"
 #include "shipfit/core/enum_table.h"
 #include "shipfit/integrators/tableau.h"
 
 namespace shipfit::tools {
-
-namespace {
-constexpr int kMaxThreads = 256;
-}  // namespace
 
 void RegisterShipOptions(CLI::App* command, ShipArgs* args, const ShipOptions& options) {
   CLI::Option* ship = command->add_option("--ship", args->ship, options.ship_help);
@@ -25,20 +18,20 @@ void RegisterShipOptions(CLI::App* command, ShipArgs* args, const ShipOptions& o
   }
 }
 
-void RegisterIntegratorOptions(CLI::App* command, IntegratorArgs* args, const IntegratorOptions& options) {
-  if (options.integrator) {
-    command->add_option("--integrator", args->integrator, "rk4 | cashkarp | dopri")
+void RegisterIntegratorOptions(CLI::App* command, IntegratorArgs* args, const IntegratorFlags& flags) {
+  OptionBinder<IntegratorOptions> bound(command);
+  if (flags.integrator) {
+    bound.Bind("--integrator", &args->integrator, "type", "rk4 | cashkarp | dopri",
+                [](const std::string& name, IntegratorOptions* o) { EnumFromString(kIntegratorTypeTable, name, &o->type); })
         ->check(CLI::IsMember(EnumNames(kIntegratorTypeTable)))
         ->capture_default_str();
   }
-  CLI::Option* tolerance =
-      command->add_option("--tolerance", args->tolerance,
-                          options.tolerance_help + (options.check_tolerance ? ", in [1e-14, 0.1]" : ""));
-  tolerance->capture_default_str();
-  if (options.check_tolerance) tolerance->check(NumberRange(1e-14, 0.1));
-  if (options.integrator) {
-    command->add_option("--step", args->step, "Fixed step of RK4 in s, in [1e-4, 10]")
-        ->check(NumberRange(1e-4, 10.0, false, "s"))
+  bound.Bind("--tolerance", &args->tolerance, "tolerance", flags.tolerance_help + ", in [1e-14, 0.1]",
+              [](double v, IntegratorOptions* o) { o->tolerance = v; })
+      ->capture_default_str();
+  if (flags.integrator) {
+    bound.Bind("--step", &args->step, "step", "Fixed step of RK4 in s, in [1e-4, 10]",
+                [](double v, IntegratorOptions* o) { o->step = v; })
         ->capture_default_str();
   }
 }
@@ -69,14 +62,6 @@ void RegisterOutOption(CLI::App* command, OutputArgs* args, const std::string& h
 
 void RegisterSummaryOption(CLI::App* command, OutputArgs* args, const std::string& help) {
   command->add_option("--summary", args->summary, help);
-}
-
-void RegisterThreadsOption(CLI::App* command, ThreadsArgs* args, const ThreadsOptions& options) {
-  const std::string range = "[" + std::to_string(options.min) + ", " + std::to_string(kMaxThreads) + "]";
-  const std::string zero = options.min <= 0 ? ": 0 = all cores (the default), 1 = serial" : " (default: all cores)";
-  command->add_option("--threads", args->threads,
-                      options.what + " in " + range + zero + (options.note.empty() ? "" : "; " + options.note))
-      ->check(NumberRange(options.min, kMaxThreads));
 }
 
 void ResolveThreads(ThreadsArgs* args) { args->threads = ThreadCount(args->threads); }

@@ -1,12 +1,13 @@
 // The option groups several commands share, registered once: the ship (--ship, --set,
 // --drift-correction), the integrator (--integrator, --tolerance, --step), the trials (--trial),
 // the outputs (--out, --summary) and the worker threads (--threads); the inputs (--rpm, --wind,
-// --current) are RegisterInputOptions in common.h. As COLMAP's option manager: the option name,
-// its check and its default meaning live here, a command only says which options it has and, where
-// its meaning differs, what the option means for it.
+// --current) are RegisterInputOptions in common.h. As COLMAP's option manager: the option name and
+// its default meaning live here, its range in the library struct it is bound to; a command only says
+// which options it has and, where its meaning differs, what the option means for it.
 //
-// A command's Args derives from the groups it registers, so its Run reads args.ship, args.tolerance,
-// args.threads as before:
+// The ranges are not here: a numeric option is bound to a field of a library options struct
+// (commands/option_binding.h), whose IsValid() checks it. A command's Args derives from the groups it
+// registers, so its Run reads args.ship, args.tolerance, args.threads:
 //
 //   struct VerifyArgs : ShipArgs, OutputArgs { ... };
 //   RegisterShipOptions(cmd, args);  // --ship (required), --set, --drift-correction
@@ -19,6 +20,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/option_binding.h"
 #include "shipfit/integrators/integrator.h"
 
 namespace shipfit::tools {
@@ -37,23 +39,21 @@ struct ShipOptions {
 };
 void RegisterShipOptions(CLI::App* command, ShipArgs* args, const ShipOptions& options = ShipOptions());
 
-// --integrator rk4|cashkarp|dopri, --tolerance REL in [1e-14, 0.1], --step H in [1e-4, 10] s. The
-// defaults are those of the simulation (dopri, 1e-6, 0.05 s); a command with another default
-// tolerance sets it in its Args' constructor, and the help shows it.
+// --integrator rk4|cashkarp|dopri, --tolerance REL, --step H, bound to the fields of the library's
+// IntegratorOptions (commands/option_binding.h): its IsValid() is their range check ("--tolerance:
+// tolerance must be in [1e-14, 0.1], got 1"). The defaults are those of the simulation (dopri, 1e-6,
+// 0.05 s); a command with another default tolerance sets it in its Args' constructor, and the help
+// shows it.
 struct IntegratorArgs {
   std::string integrator = "dopri";
   double tolerance = kDefaultTolerance;
   double step = 0.05;
 };
-struct IntegratorOptions {
+struct IntegratorFlags {
   bool integrator = false;  // --integrator and --step (the fixed step of RK4)
   std::string tolerance_help = "Relative tolerance of the Dormand-Prince integrator";
-  // The range check of --tolerance: `shipfit predict` has never had one (the integrator's own
-  // check applies), and keeps its behaviour.
-  bool check_tolerance = true;
 };
-void RegisterIntegratorOptions(CLI::App* command, IntegratorArgs* args,
-                               const IntegratorOptions& options = IntegratorOptions());
+void RegisterIntegratorOptions(CLI::App* command, IntegratorArgs* args, const IntegratorFlags& flags = IntegratorFlags());
 
 // --trial FILE: one trial, or repeatable into a list.
 struct TrialOptions {
@@ -73,19 +73,24 @@ struct OutputArgs {
 void RegisterOutOption(CLI::App* command, OutputArgs* args, const std::string& help, bool required);
 void RegisterSummaryOption(CLI::App* command, OutputArgs* args, const std::string& help);
 
-// --threads N: worker threads, 0 (the default) = all cores, 1 = serial. The command table
-// (command.h) replaces 0 by all cores (ThreadCount, core/threads.h) before the command runs.
+// --threads N: worker threads, bound to the `threads` field of the command's library options (its
+// IsValid() is the range check: [0, 256] with 0 = all cores for the analyses, [1, 256] for the fit's
+// IdentificationOptions). The command table (command.h) replaces 0 by all cores (ThreadCount,
+// core/threads.h) before the command runs.
 struct ThreadsArgs {
   int threads = 0;
 };
 struct ThreadsOptions {
   std::string what = "Simulation threads";
-  // The smallest count accepted on the command line: 0 (= all cores), or 1 where `0` has always
-  // been refused (`shipfit fit`); the default is all cores either way.
-  int min = 0;
+  std::string range = "[0, 256]: 0 = all cores (the default), 1 = serial";  // the help's, as the struct's range
   std::string note = "results do not depend on it";  // appended to the help; may be empty
 };
-void RegisterThreadsOption(CLI::App* command, ThreadsArgs* args, const ThreadsOptions& options = ThreadsOptions());
+template <typename Options>
+void RegisterThreadsOption(OptionBinder<Options>* bound, ThreadsArgs* args, const ThreadsOptions& options = ThreadsOptions()) {
+  bound->Bind("--threads", &args->threads, "threads",
+              options.what + " in " + options.range + (options.note.empty() ? "" : "; " + options.note),
+              [](int n, Options* o) { o->threads = n; });
+}
 
 // threads 0 -> all cores (core/threads.h).
 void ResolveThreads(ThreadsArgs* args);

@@ -30,13 +30,14 @@ void RegisterPredict(CLI::App* cmd, PredictArgs* args) {
   cmd->add_option("--horizon", args->horizon,
                   "Windowed prediction: cut each trial into non-overlapping windows of each horizon (s, e.g. "
                   "10,30,60,90), predict each from its measured first state; PRED.json windows and horizons");
-  cmd->add_option("--initial-window", args->initial_window,
-                  "Seconds of the first samples the measured initial state is estimated from (default 1)");
-  cmd->add_option("--reference-speed", args->reference_speed,
-                  "Abkowitz reference speed in m/s (default: the model's U0, or U0 n / n0)");
-  IntegratorOptions integrator;
-  integrator.check_tolerance = false;
-  RegisterIntegratorOptions(cmd, args, integrator);
+  OptionBinder<PredictionOptions> prediction(cmd);
+  prediction.Bind("--initial-window", &args->initial_window, "initial_window",
+                  "Seconds of the first samples the measured initial state is estimated from, in [0, 600] (default 1)",
+                  [](double v, PredictionOptions* o) { o->initial_window = v; });
+  prediction.Bind("--reference-speed", &args->reference_speed, "reference_speed",
+                  "Abkowitz reference speed in m/s, in [0, 100] (default 0: the model's U0, or U0 n / n0)",
+                  [](double v, PredictionOptions* o) { o->reference_speed = v; });
+  RegisterIntegratorOptions(cmd, args);
   RegisterInputOptions(cmd, &args->inputs);
   cmd->add_option("--report", args->report, "PRED.json to write")->required();
   cmd->add_option("--out-dir", args->out_dir, "Existing folder to write each predicted run CSV to (<trial>.pred.csv)");
@@ -54,8 +55,6 @@ int RunPredict(const PredictArgs& args) {
   options.reference_speed = args.reference_speed;
   options.integrator.tolerance = args.tolerance;
   options.inputs = ParseInputOptions(args.inputs);
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError(why);
 
   // Every output is known and checked before any work.
   std::vector<std::string> inputs = {args.ship};

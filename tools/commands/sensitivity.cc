@@ -26,10 +26,12 @@ void RegisterSensitivity(CLI::App* cmd, SensitivityArgs* args) {
   cmd->add_option("--metrics", args->metrics,
                   "NAME,NAME,... of the characteristics JSON, arrays as key_N (e.g. tactical_diameter_m,t90_s,"
                   "overshoots_deg_1; default: every characteristic)");
-  cmd->add_option("--relative-step", args->relative_step,
-                  "Central-difference step as a fraction of each coefficient (default 1e-3)");
+  OptionBinder<SensitivityOptions> sensitivity(cmd);
+  sensitivity.Bind("--relative-step", &args->relative_step, "relative_step",
+                   "Central-difference step as a fraction of each coefficient, in (0, 0.05] (default 1e-3)",
+                   [](double v, SensitivityOptions* o) { o->relative_step = v; });
   RegisterIntegratorOptions(cmd, args);
-  RegisterThreadsOption(cmd, args);
+  RegisterThreadsOption(&sensitivity, args);
   cmd->add_option("--top", args->top, "Coefficients shown per metric on stdout, 0 = all (default 10)");
   RegisterOutOption(cmd, args, "SENS.csv: coefficient,metric,value,elasticity,minus10,plus10,rank", false);
   RegisterSummaryOption(cmd, args, "SENS.json: elasticities, tornado values, base characteristics");
@@ -63,9 +65,6 @@ int RunSensitivity(const SensitivityArgs& args) {
   options.simulation.integrator.tolerance = args.tolerance;
   options.simulation.inputs = ParseInputOptions(args.inputs);
   options.threads = args.threads;
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError(why);
-
   SensitivitySummary summary;
   ComputeSensitivity(model, manoeuvre, options, &summary);
 

@@ -22,19 +22,20 @@ void RegisterSimulate(CLI::App* cmd, SimulateArgs* args) {
                   "turn:35 | turn:-35 | zigzag:10/10 | zigzag:-20/20 | pullout:35 | spiral | stop:-8/5 | "
                   "rudder:FILE.csv")
       ->required();
-  cmd->add_option("--speed", args->speed, "Approach speed U0 in m/s, in (0, 100] (default: the ship's U0)")
-      ->check(NumberRange(0.0, 100.0, /*open_low=*/true, "m/s"));
-  cmd->add_option("--duration", args->duration,
+  OptionBinder<SimulationConfig> simulation(cmd);
+  simulation.Bind("--speed", &args->speed, "approach_speed", "Approach speed U0 in m/s, in [0, 100] (default 0: the ship's U0)",
+                  [](double v, SimulationConfig* c) { c->approach_speed = v; });
+  simulation.Bind("--duration", &args->duration, "duration",
                   "Duration in s, at most 1e5; 0 = until the manoeuvre is complete (the default; a rudder "
-                  "table's last time)")
-      ->check(NumberRange(0.0, 1e5, false, "s"));
-  IntegratorOptions integrator;
+                  "table's last time)",
+                  [](double v, SimulationConfig* c) { c->duration = v; });
+  IntegratorFlags integrator;
   integrator.integrator = true;
   integrator.tolerance_help = "Relative tolerance of the adaptive integrators (cashkarp, dopri)";
   RegisterIntegratorOptions(cmd, args, integrator);
-  cmd->add_option("--sample", args->sample,
-                  "Output sample interval in s, in [1e-3, 60]; at most 1e7 samples (duration / sample)")
-      ->check(NumberRange(1e-3, 60.0, false, "s"));
+  simulation.Bind("--sample", &args->sample, "sample",
+                  "Output sample interval in s, in [1e-3, 60]; at most 1e7 samples (duration / sample)",
+                  [](double v, SimulationConfig* c) { c->sample = v; });
   cmd->add_flag("--neutral-rudder", args->neutral_rudder,
                 "Start from the neutral rudder angle that keeps the approach straight (sets with Y0, N0); "
                 "rudder orders are then relative to it");
@@ -93,10 +94,6 @@ ModelState<double> ParseInitialState(const std::string& text, double approach_sp
 int RunSimulate(const SimulateArgs& args) {
   // Before any work: no output over an input (the database, a rudder table), every folder writable.
   CheckOutputs({args.ship, RudderTableOf(args.manoeuvre)}, {{"--out", args.out}, {"--summary", args.summary}});
-  if (args.duration > 0 && args.duration / args.sample > 1e7) {
-    throw InputError("--duration " + FormatDouble(args.duration) + " with --sample " + FormatDouble(args.sample) +
-                     " gives more than 1e7 samples: give a larger --sample or a shorter --duration");
-  }
   const LoadedShip loaded = LoadShip(args.ship, args.set, args.drift_correction);
   const Ship& ship = *loaded.ship;
   const CoefficientSet& set = *loaded.set;

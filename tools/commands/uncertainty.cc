@@ -29,11 +29,12 @@ void RegisterUncertainty(CLI::App* cmd, UncertaintyArgs* args) {
   cmd->add_option("--coefficients", args->coefficients, "With --sigma: NAME,NAME,... or all (default: all)");
   cmd->add_option("--metrics", args->metrics,
                   "NAME,NAME,... of the characteristics JSON, arrays as key_N (default: every characteristic)");
-  cmd->add_option("--samples", args->samples, "Number of Monte-Carlo samples N in [2, 1e6]")
-      ->required()
-      ->check(NumberRange(2, 1e6));
+  OptionBinder<UncertaintyOptions> uncertainty(cmd);
+  uncertainty.Bind("--samples", &args->samples, "samples", "Number of Monte-Carlo samples N in [2, 1e6]",
+                   [](int n, UncertaintyOptions* o) { o->samples = n; })
+      ->required();
   cmd->add_option("--seed", args->seed, "Seed of the std::mt19937_64 generator (default 1)");
-  RegisterThreadsOption(cmd, args);
+  RegisterThreadsOption(&uncertainty, args);
   RegisterIntegratorOptions(cmd, args);
   RegisterSummaryOption(cmd, args, "UQ.json: per-characteristic mean, std, 2.5 % and 97.5 % quantiles");
   cmd->footer(
@@ -63,8 +64,6 @@ int RunUncertainty(const UncertaintyArgs& args) {
   options.metrics = NamesOrAll(args.metrics);
   options.simulation.integrator.tolerance = args.tolerance;
   options.simulation.inputs = ParseInputOptions(args.inputs);
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError(why);
 
   const LoadedShip loaded = LoadShip(args.ship, args.set, args.drift_correction);
   const Ship& ship = *loaded.ship;

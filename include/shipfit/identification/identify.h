@@ -204,6 +204,10 @@ struct IdentificationOptions {
   bool IsValid(std::string* why) const;
 };
 
+// `fit --reference-speed U`, Python's reference_speed=U: U > 0 selects kGiven with that speed, 0 the
+// set's (kModel); the value is kept either way, so that IsValid() names a negative one.
+void SetReferenceSpeed(double speed, IdentificationOptions* options);
+
 // "single" | "multiple:SEGMENT_S" (decimal, 1 <= SEGMENT_S <= 1e4) | "auto" into options->shooting
 // and options->segment_length. @throws InputError "WHAT: 'TEXT' is not ..." (`what` names the
 // option, e.g. "--shooting").

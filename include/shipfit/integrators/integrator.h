@@ -28,9 +28,11 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <Eigen/Core>
 
+#include "shipfit/core/options.h"
 #include "shipfit/core/scalar.h"
 #include "shipfit/integrators/tableau.h"
 
@@ -55,11 +57,20 @@ struct StepControl {
   // A step below min_relative_step max(1, |t|) [s] is an underflow: Step() fails.
   double min_relative_step = 1e-12;
 
+  // Each field's range; the message names the field ("step_control.safety must be in (0, 1], got 1.5").
   bool IsValid(std::string* why) const {
-    if (!(safety > 0 && safety <= 1) || !(min_factor > 0 && min_factor <= 1) || !(max_factor >= 1) ||
-        !std::isfinite(max_factor) || !(exponent > 0) || !(min_relative_step > 0 && min_relative_step < 1)) {
-      *why = "the step control needs 0 < safety <= 1, 0 < min_factor <= 1 <= max_factor, exponent > 0 and "
-             "0 < min_relative_step < 1";
+    if (!CheckRange("step_control.safety", safety, 0.0, 1.0, why, "", /*open_low=*/true)) return false;
+    if (!CheckRange("step_control.min_factor", min_factor, 0.0, 1.0, why, "", /*open_low=*/true)) return false;
+    if (!(max_factor >= 1) || !std::isfinite(max_factor)) {
+      *why = "step_control.max_factor must be a finite number >= 1, got " + FormatDouble(max_factor);
+      return false;
+    }
+    if (!(exponent > 0) || !std::isfinite(exponent)) {
+      *why = "step_control.exponent must be a positive number, got " + FormatDouble(exponent);
+      return false;
+    }
+    if (!(min_relative_step > 0 && min_relative_step < 1)) {
+      *why = "step_control.min_relative_step must be in (0, 1), got " + FormatDouble(min_relative_step);
       return false;
     }
     return true;
@@ -75,21 +86,23 @@ struct IntegratorOptions {
   long max_steps = 50000000; // safety net against runaway integrations
   StepControl step_control;  // adaptive: the step-size policy
 
+  // Each field's range, whatever the type (the one check of the command line's --tolerance and
+  // --step and of Python's tolerance= and step=); the step control only for the adaptive methods.
   bool IsValid(std::string* why) const {
-    if (type == IntegratorType::kRk4 && !(step > 0 && std::isfinite(step))) {
-      *why = "the RK4 step must be a positive number of seconds";
+    if (!CheckRange("tolerance", tolerance, 1e-14, 0.1, why)) return false;
+    if (!CheckRange("step", step, 1e-4, 10.0, why, "s")) return false;
+    for (const auto& [field, value] : {std::pair<const char*, double>{"max_step", max_step}, {"initial_step", initial_step}}) {
+      if (!(value >= 0) || !std::isfinite(value)) {
+        *why = std::string(field) + " must be a non-negative number of seconds (0 = automatic), got " +
+               FormatDouble(value);
+        return false;
+      }
+    }
+    if (max_steps < 1) {
+      *why = "max_steps must be at least 1, got " + std::to_string(max_steps);
       return false;
     }
-    if (type != IntegratorType::kRk4 && !(tolerance > 0 && tolerance < 1)) {
-      *why = "the tolerance must lie in (0, 1)";
-      return false;
-    }
-    if (max_step < 0 || initial_step < 0) {
-      *why = "max_step and initial_step must not be negative";
-      return false;
-    }
-    if (type != IntegratorType::kRk4 && !step_control.IsValid(why)) return false;
-    return true;
+    return type == IntegratorType::kRk4 || step_control.IsValid(why);
   }
 };
 
