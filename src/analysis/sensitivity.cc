@@ -7,9 +7,9 @@
 
 #include "parallel_for.h"
 #include "shipfit/analysis/manoeuvre_characteristics.h"
-#include "shipfit/core/options.h"
 #include "shipfit/core/enum_table.h"
 #include "shipfit/core/error.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/text.h"
 
 namespace shipfit {

@@ -13,9 +13,9 @@
 #include "parallel_for.h"
 #include "shipfit/analysis/manoeuvre_characteristics.h"
 #include "shipfit/analysis/sensitivity.h"
-#include "shipfit/core/options.h"
 #include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/text.h"
 
 namespace shipfit {

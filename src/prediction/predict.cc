@@ -8,9 +8,9 @@
 #include <limits>
 
 #include "shipfit/analysis/manoeuvre_characteristics.h"
-#include "shipfit/core/options.h"
 #include "shipfit/core/angles.h"
 #include "shipfit/core/error.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/text.h"
 #include "shipfit/manoeuvres/simulate.h"
 

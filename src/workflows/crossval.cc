@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "shipfit/coefficients/schema.h"
-#include "shipfit/core/options.h"
 #include "shipfit/core/error.h"
+#include "shipfit/core/options.h"
 #include "shipfit/core/text.h"
 #include "shipfit/core/threads.h"
 
